@@ -1,7 +1,10 @@
 // softmotion — names and messages for result codes (not on the hot path except to_string).
 #include "softmotion/core/result.hpp"
 
+#include <cmath>
 #include <cstdio>
+
+#include "softmotion/core/tolerance.hpp"
 
 namespace softmotion {
 
@@ -54,12 +57,33 @@ const char* field_name(Field f) noexcept {
     case Field::DurationSets: return "duration_sets";
     case Field::IntermediatePositions: return "intermediate_positions";
     case Field::CornerTolerance: return "corner_tolerance";
-    case Field::CurrentOrientation: return "current_orientation";
-    case Field::TargetOrientation: return "target_orientation";
+    case Field::CurrentOrientation: return "current_pose.orientation";
+    case Field::TargetOrientation: return "target_pose.orientation";
     case Field::NormMaxVelocity: return "norm_limits.max_velocity";
     case Field::NormMaxAcceleration: return "norm_limits.max_acceleration";
     case Field::NormMaxJerk: return "norm_limits.max_jerk";
     case Field::PerAxisControlInterface: return "per_axis_control_interface";
+    case Field::CurrentPosePosition: return "current_pose.position";
+    case Field::TargetPosePosition: return "target_pose.position";
+    case Field::CurrentTwistLinear: return "current_twist.linear";
+    case Field::CurrentTwistAngular: return "current_twist.angular";
+    case Field::CurrentTwistRateLinear: return "current_twist_rate.linear";
+    case Field::CurrentTwistRateAngular: return "current_twist_rate.angular";
+    case Field::TargetTwistLinear: return "target_twist.linear";
+    case Field::TargetTwistAngular: return "target_twist.angular";
+    case Field::TargetTwistRateLinear: return "target_twist_rate.linear";
+    case Field::TargetTwistRateAngular: return "target_twist_rate.angular";
+    case Field::LinearMaxVelocity: return "linear_limits.max_velocity";
+    case Field::LinearMaxAcceleration: return "linear_limits.max_acceleration";
+    case Field::LinearMaxJerk: return "linear_limits.max_jerk";
+    case Field::LinearNormMaxVelocity: return "linear_norm_limits.max_velocity";
+    case Field::LinearNormMaxAcceleration: return "linear_norm_limits.max_acceleration";
+    case Field::LinearNormMaxJerk: return "linear_norm_limits.max_jerk";
+    case Field::AngularMaxVelocity: return "angular_limits.max_velocity";
+    case Field::AngularMaxAcceleration: return "angular_limits.max_acceleration";
+    case Field::AngularMaxJerk: return "angular_limits.max_jerk";
+    case Field::PoseSynchronization: return "synchronization";
+    case Field::IntermediatePoses: return "intermediate_poses";
   }
   return "unknown";
 }
@@ -70,6 +94,24 @@ std::string number(double x) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", x);
   return buf;
+}
+
+/// A tolerance as written in the docs (1e-06, not 9.9999999999999995e-07).
+std::string tolerance_text(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%g", x);
+  return buf;
+}
+
+/// The limit a pose target field is compared with: per axis (axis >= 0) or on the norm.
+Field pose_limit_of(Field f, int axis) noexcept {
+  switch (f) {
+    case Field::TargetTwistLinear: return axis >= 0 ? Field::LinearMaxVelocity : Field::LinearNormMaxVelocity;
+    case Field::TargetTwistRateLinear: return axis >= 0 ? Field::LinearMaxAcceleration : Field::LinearNormMaxAcceleration;
+    case Field::TargetTwistAngular: return Field::AngularMaxVelocity;
+    case Field::TargetTwistRateAngular: return Field::AngularMaxAcceleration;
+    default: return Field::None;
+  }
 }
 
 std::string field_ref(Field f, int axis) {
@@ -84,16 +126,43 @@ std::string describe(const Validation& v) {
   if (v.ok()) return "ok";
   const std::string f = field_ref(v.field, v.axis);
   const std::string x = number(v.value);
+  // Via points report the index of the point as the value (the axis is the coordinate).
+  if (v.field == Field::IntermediatePositions && (v.code == Result::ErrorNotFinite || v.code == Result::ErrorOutOfRange)) {
+    return f + " of via point " + x +
+           (v.code == Result::ErrorNotFinite ? " is not finite" : " exceeds the supported magnitude " + number(v.bound));
+  }
   switch (v.code) {
     case Result::ErrorNotFinite: return f + " is not finite (" + x + ")";
-    case Result::ErrorOutOfRange: return f + " = " + x + " exceeds the supported magnitude " + number(v.bound);
+    case Result::ErrorOutOfRange:
+      if (v.bound == 0) {
+        // From a solver (no magnitude to compare with): the motion itself is too large.
+        return "the motion for " + f + " = " + x +
+               " lies beyond the supported range (docs/reliability.md) and cannot be computed within the tolerances";
+      }
+      if (v.bound == tolerance::kMinLimit && std::fabs(v.value) < v.bound) {
+        return f + " = " + x + " is below the smallest supported limit " + number(v.bound);
+      }
+      if (std::fabs(v.value) <= v.bound) {
+        // The value itself is in range: the brake it needs is not (detail::check_brake_range).
+        return f + " = " + x + " is so far outside the limits that braking into them travels beyond the supported magnitude " +
+               number(v.bound);
+      }
+      return f + " = " + x + " exceeds the supported magnitude " + number(v.bound);
     case Result::ErrorInvalidLimit:
+      if (std::isinf(v.value) && v.value > 0) {
+        return f + " is infinite: a per-axis linear limit may be infinite only when linear_norm_limits are given";
+      }
       switch (v.field) {
         case Field::MinVelocity: return f + " = " + x + " must be <= 0";
         case Field::MinAcceleration: return f + " = " + x + " must be < 0";
         default: return f + " = " + x + " must be > 0";
       }
     case Result::ErrorTargetOutsideLimits: {
+      if (const Field pose_limit = pose_limit_of(v.field, v.axis); pose_limit != Field::None) {
+        // A pose target: a per-axis component (axis >= 0) or a norm (axis -1).
+        return f + (v.axis >= 0 ? " = " : " has norm ") + x + ", above " + field_ref(pose_limit, v.axis) + " = " +
+               number(v.bound);
+      }
       const bool above = v.value > v.bound;
       const Field limit = v.field == Field::TargetVelocity ? (above ? Field::MaxVelocity : Field::MinVelocity)
                                                            : (above ? Field::MaxAcceleration : Field::MinAcceleration);
@@ -115,9 +184,21 @@ std::string describe(const Validation& v) {
     case Result::ErrorInvalidOption: return f + " has an invalid value";
     case Result::ErrorInvalidWaypoint: return f + " is invalid (via point " + x + ")";
     case Result::ErrorPositionUnreachable:
+      if (v.field == Field::IntermediatePositions) {
+        return f + ": point " + x + " of the path cannot be reached: the segment to it moves this axis backwards, " +
+               "and it may not (min_velocity = 0)";
+      }
       return f + " = " + x + " cannot be reached: the axis may not move backwards (min_velocity = 0)";
     case Result::ErrorDurationInfeasible: return "no valid profile has " + f + " = " + x;
-    case Result::ErrorNonUnitQuaternion: return f + " is not a unit quaternion (norm " + x + ")";
+    case Result::ErrorNoCommonDuration:
+      if (v.field == Field::Duration) {
+        return "no common duration within the supported range: " + f + " = " + x +
+               " s would exceed the longest supported duration " + number(tolerance::kMaxDuration) + " s";
+      }
+      return "no duration is feasible for every synchronised axis (forward-only axes whose durations do not meet)";
+    case Result::ErrorNonUnitQuaternion:
+      return f + " is not a unit quaternion: its norm " + x + " differs from 1 by more than " + tolerance_text(v.bound) +
+             " (give [w, x, y, z] normalised; within that tolerance it is normalised for you)";
     default: return std::string(to_string(v.code)) + (v.field != Field::None ? " (" + f + ")" : std::string());
   }
 }

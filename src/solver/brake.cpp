@@ -18,12 +18,17 @@
 
 #include <cmath>
 
+#include "softmotion/core/integrate.hpp"
+
 namespace softmotion::detail {
 
 namespace {
 
 void push(Brake& b, double t, double jk) noexcept {
-  if (!(t > 0)) return;
+  // Once overflowed (n = kMax + 1) stay so: brake_high pushes up to three phases
+  // in one step, and reading jerk[n - 1] then overran the array (UBSan, fuzzing:
+  // a0 = 5.8e6 with a_max = 9.4 and j_max = 1e9).
+  if (!(t > 0) || b.n > Brake::kMax) return;
   if (b.n > 0 && b.jerk[b.n - 1] == jk) {
     b.t[b.n - 1] += t;
   } else if (b.n < Brake::kMax) {
@@ -80,6 +85,22 @@ void brake_high(Brake& b, const Lim& l, double s, BrakeKind kind) noexcept {
   }
 }
 
+// The state after the brake, integrated exactly as Profile::append will integrate
+// the same phases (softmotion::integrate, which snaps an acceleration that is zero
+// within rounding to 0). The solver plans the rest of the motion from this state,
+// so it must be bit-identical to the profile's: push() keeps the unsnapped
+// residual (up to ~1e-10 after a ramp from 1e4) and integrates merged phases in
+// two steps. Fuzzing found a brake that ended at a = 0 up to that residual,
+// followed by a cruise of 1.2e6 s: the velocity difference it left, carried over
+// the cruise, put the end position 5e-6 off the target.
+void settle(Brake& b, double v0, double a0) noexcept {
+  State s{0.0, v0, a0};
+  for (int i = 0; i < b.n; ++i) s = integrate(s, b.t[i], b.jerk[i]);
+  b.p = s.position;
+  b.v = s.velocity;
+  b.a = s.acceleration;
+}
+
 }  // namespace
 
 bool in_admissible_set(double v, double a, const Lim& l, const Tolerances& tol) noexcept {
@@ -97,7 +118,7 @@ bool compute_brake(double v0, double a0, const Lim& l, const Tolerances& tol, Br
   if (in_admissible_set(v0, a0, l, tol)) return true;  // the common case: no brake
   const Lim mirrored = l.negated();
   for (int step = 0; step < 4; ++step) {
-    if (in_admissible_set(out.v, out.a, l, tol)) return true;
+    if (in_admissible_set(out.v, out.a, l, tol)) break;
     if (out.n > Brake::kMax) return false;
     const bool high = doomed_high(out.v, out.a, l, tol);
     const bool low = doomed_high(-out.v, -out.a, mirrored, tol);
@@ -123,7 +144,9 @@ bool compute_brake(double v0, double a0, const Lim& l, const Tolerances& tol, Br
       brake_high(out, mirrored, -1.0, kind);
     }
   }
-  return in_admissible_set(out.v, out.a, l, tol) && out.n <= Brake::kMax;
+  if (out.n > Brake::kMax) return false;
+  settle(out, v0, a0);
+  return in_admissible_set(out.v, out.a, l, tol);
 }
 
 }  // namespace softmotion::detail

@@ -49,10 +49,34 @@ bool check_limits_and_integrate(Candidate& c, const Problem1& q, const Tolerance
   return std::isfinite(p) && std::isfinite(total);
 }
 
+namespace {
+// Distance the candidate travels (|v| integrated; the velocity extremum of a phase
+// is bounded by its ends and the interior extremum, so this slightly overestimates).
+double distance_travelled(const Candidate& c, const Problem1& q) noexcept {
+  double d = 0, v = q.v0, a = q.a0;
+  for (int i = 0; i < c.n; ++i) {
+    const double t = c.t[i], jk = c.jerk[i];
+    const double v1 = v + t * (a + t * (0.5 * jk));
+    double peak = std::fmax(std::fabs(v), std::fabs(v1));
+    if (jk != 0 && -a / jk > 0 && -a / jk < t) peak = std::fmax(peak, std::fabs(v - 0.5 * a * a / jk));
+    d += peak * t;
+    v = v1;
+    a += t * jk;
+  }
+  return d;
+}
+}  // namespace
+
 bool is_valid(Candidate& c, const Problem1& q, const Tolerances& tol) noexcept {
   if (!check_limits_and_integrate(c, q, tol)) return false;
-  return std::fabs(c.end_p - q.D) <= tol.p && std::fabs(c.end_v - q.vf) <= tol.v &&
-         std::fabs(c.end_a - q.af) <= tol.a;
+  if (!(std::fabs(c.end_v - q.vf) <= tol.v && std::fabs(c.end_a - q.af) <= tol.a)) return false;
+  const double ep = std::fabs(c.end_p - q.D);
+  if (ep <= tol.p) return true;
+  // Rounding grows with the distance travelled (tolerance::kTravelRelative): a motion
+  // that goes 5e5 out and comes back to D = 0 cannot end within 1e-8 absolute (86
+  // ulps of its largest position); fuzzing found no candidate at all for one (start
+  // at v_min = -1e6, a_max = 1e6, a_min = -1). Only computed when the plain test fails.
+  return ep <= tol.p + tolerance::kTravelRelative * distance_travelled(c, q);
 }
 
 namespace {

@@ -28,26 +28,34 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   q.j = L.max_jerk;
   const double pscale = std::fmax(std::fabs(problem.current.position), std::fabs(problem.target.position));
   out.tol = make_tolerances(q, pscale);
+  widen_for_start(out.tol, problem.current.velocity, problem.current.acceleration, q.j);
   if (!compute_brake(problem.current.velocity, problem.current.acceleration, out.lim, out.tol, out.brake)) {
     return Result::ErrorNoSolution;
   }
   q.vf = problem.target.velocity;
   q.af = problem.target.acceleration;
+  const double tol_p = out.tol.p;
   auto after_brake = [&](Prepared& p) {
     p.q = q;
     p.q.v0 = p.brake.v;
     p.q.a0 = p.brake.a;
     // Relative position from the post-brake state: D = pf - (p0 + brake displacement).
     p.q.D = (problem.target.position - problem.current.position) - p.brake.p;
+    // A brake that overshoots far (a start acceleration far above the limit with a
+    // small jerk) leaves a displacement D much longer than |p0| and |pf|; rounding
+    // then grows with D (tolerance::kTravelRelative), and a tolerance scaled by the
+    // end points alone (1e-8 for a D of 8e10, fuzzing) admits no closed form at all.
+    p.tol.p = tol_p + tolerance::kTravelRelative * std::fabs(p.brake.p);
   };
   after_brake(out);
   if (out.brake.n == 0) return Result::Finished;
   // Outside the limits: also try the brake that ends at the corner (the limit with
   // zero acceleration) and keep whichever gives the shorter whole motion.
   Prepared corner = out;
+  // (Only within the supported range: validate() checked the fastest-entry brake.)
   if (!compute_brake(problem.current.velocity, problem.current.acceleration, out.lim, out.tol, corner.brake,
                      BrakeKind::Corner) ||
-      corner.brake.duration == out.brake.duration) {
+      corner.brake.duration == out.brake.duration || std::fabs(corner.brake.p) > tolerance::kMaxMagnitude) {
     return Result::Finished;
   }
   after_brake(corner);
@@ -59,6 +67,39 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   const double tb = nb > 0 ? corner.brake.duration + b.c[0].duration : inf;
   if (tb < ta) out = corner;
   return Result::Finished;
+}
+
+bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel) noexcept {
+  double path = extra_travel, velocity_change = 0;
+  for (int k = 0; k < profile.phase_count(); ++k) {
+    const State& s = profile.phase_start_state(k);
+    const State& e = profile.phase_start_state(k + 1);
+    const double d = profile.phase(k).duration;
+    path += std::fmax(std::fabs(e.position - s.position), 0.5 * (std::fabs(s.velocity) + std::fabs(e.velocity)) * d);
+    velocity_change += std::fabs(e.velocity - s.velocity);
+  }
+  const State& e = profile.end_state();
+  const double pf = pr.start.position + pr.brake.p + pr.q.D;
+  return std::fabs(e.position - pf) <= pr.tol.p + tolerance::kTravelRelative * path &&
+         std::fabs(e.velocity - pr.q.vf) <= pr.tol.v + tolerance::kTravelRelative * velocity_change &&
+         std::fabs(e.acceleration - pr.q.af) <= pr.tol.a;
+}
+
+Result fallback_failure(const Prepared& pr, double duration) noexcept {
+  // ALGORITHM.md §8: limits in [1e-3, 1e6] (jerk up to 1e9), displacements up to
+  // 1e4, durations up to 1e4 s.
+  const Problem1& q = pr.q;
+  auto outside = [](double x, double lo, double hi) { return std::fabs(x) < lo || std::fabs(x) > hi; };
+  // No motion is shorter than its velocity change at the largest acceleration, or
+  // its displacement at the largest velocity (when the fall-back found no duration).
+  const double fastest = std::fmax(std::fabs(q.vf - q.v0) / (q.vf > q.v0 ? q.a_max : -q.a_min),
+                                   std::fabs(q.D) / std::fmax(q.v_max, -q.v_min));
+  duration = std::fmax(duration, pr.brake.duration + fastest);
+  const bool beyond = duration > 1e4 || std::fabs(q.D + pr.brake.p) > 1e4 || outside(q.v_max, 1e-3, 1e6) ||
+                      (q.v_min != 0 && outside(q.v_min, 1e-3, 1e6)) || outside(q.a_max, 1e-3, 1e6) ||
+                      outside(q.a_min, 1e-3, 1e6) || outside(q.j, 1e-3, 1e9) || std::fabs(pr.start.velocity) > 1e6 ||
+                      std::fabs(pr.start.acceleration) > 1e6 || pr.brake.duration > 1e4;
+  return beyond ? Result::ErrorOutOfRange : Result::ErrorNoSolution;
 }
 
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept {

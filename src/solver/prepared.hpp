@@ -38,6 +38,20 @@ struct Prepared {
 /// Finished or an input error / ErrorNoSolution.
 Result prepare(const AxisProblem& problem, Prepared& out, bool validated = false) noexcept;
 
+/// True when `profile` ends at the problem's target within the tolerances, allowing
+/// tolerance::kTravelRelative of the distance and velocity change it travels. The
+/// fall-backs (safety net, blend) are not built from validated candidates: they
+/// call this before returning a profile.
+/// `extra_travel` adds to the distance (a blend inherits the rounding of the two
+/// extremal profiles it combines, which may travel far more than the blend itself).
+bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel = 0) noexcept;
+
+/// The code for a fall-back that cannot reach the target within the tolerances:
+/// ErrorOutOfRange when the problem or the motion (`duration` [s], 0 if unknown)
+/// lies beyond the supported range of ALGORITHM.md §8 (a limitation of double
+/// precision), ErrorNoSolution inside it (a bug).
+Result fallback_failure(const Prepared& pr, double duration) noexcept;
+
 /// Profile = brake phases followed by the candidate's phases.
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept;
 

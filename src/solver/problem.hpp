@@ -39,9 +39,19 @@ struct Tolerances {
   t.p = tolerance::scaled(tolerance::kPosition, position_scale);
   t.v = tolerance::scaled(tolerance::kVelocity, vs);
   t.a = tolerance::scaled(tolerance::kAcceleration, as);
-  t.v_limit = tolerance::scaled(tolerance::kLimit, vs);
-  t.a_limit = tolerance::scaled(tolerance::kLimit, as);
+  t.v_limit = tolerance::scaled(tolerance::kLimitSolver, vs);
+  t.a_limit = tolerance::scaled(tolerance::kLimitSolver, as);
   return t;
+}
+
+/// A start far outside the limits is braked by jerk ramps whose end state carries
+/// the rounding of the start values: an acceleration ramped down from 5.8e6 lands
+/// on a grid of 9e-10, far coarser than the 1e-11 allowed over a limit of 9, and the
+/// brake never found the admissible set (fuzzing). The limit tolerances therefore
+/// grow by kTravelRelative of the start values (the tests' checker allows the same).
+inline void widen_for_start(Tolerances& t, double v0, double a0, double j) noexcept {
+  t.a_limit += tolerance::kTravelRelative * std::fabs(a0);
+  t.v_limit += tolerance::kTravelRelative * (std::fabs(v0) + a0 * a0 / (2 * j));
 }
 
 /// Which closed form produced a candidate (docs/math/seven_segment.md §"families").

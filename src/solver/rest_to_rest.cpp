@@ -12,6 +12,7 @@
 // For symmetric limits this is the paper's T_j = min(A/j, sqrt(V/j), cbrt(D/(2j))).
 #include <cmath>
 
+#include "rest_to_rest.hpp"
 #include "softmotion/detail/roots.hpp"
 #include "softmotion/solver/solver.hpp"
 
@@ -71,23 +72,17 @@ double peak_velocity(double D, double A1, double A2, double j) noexcept {
 
 }  // namespace
 
-Result solve_rest_to_rest(double start_position, double target_position, const AxisLimits& limits,
-                          RestToRestTimes& times, Profile& profile) noexcept {
-  AxisProblem p;
-  p.current.position = start_position;
-  p.target.position = target_position;
-  p.limits = limits;
-  const Validation v = validate(p);
-  if (!v.ok()) return v.code;
-  const double delta = target_position - start_position;
-  const double s = delta >= 0 ? 1.0 : -1.0;
-  const double D = std::fabs(delta);
-  if (delta < 0 && limits.min_velocity == 0) return Result::ErrorPositionUnreachable;
+namespace detail {
+
+bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* times) noexcept {
+  const double s = q.D >= 0 ? 1.0 : -1.0;
+  const double D = std::fabs(q.D);
+  if (q.D < 0 && q.v_min == 0) return false;  // a forward-only axis cannot go back
   // In the direction of travel: accelerate with A1, decelerate with A2, cruise at V.
-  const double V = s > 0 ? limits.max_velocity : -limits.min_velocity;
-  const double A1 = s > 0 ? limits.max_acceleration : -limits.min_acceleration;
-  const double A2 = s > 0 ? -limits.min_acceleration : limits.max_acceleration;
-  const double j = limits.max_jerk;
+  const double V = s > 0 ? q.v_max : -q.v_min;
+  const double A1 = s > 0 ? q.a_max : -q.a_min;
+  const double A2 = s > 0 ? -q.a_min : q.a_max;
+  const double j = q.j;
   Half h1 = half_at(V, A1, j), h2 = half_at(V, A2, j);
   double tv = 0;
   if (h1.distance + h2.distance <= D) {
@@ -99,21 +94,52 @@ Result solve_rest_to_rest(double start_position, double target_position, const A
   } else {
     h1 = h2 = Half{0, 0, 0, 0};
   }
-  times.t_j_accel = h1.t_j;
-  times.t_a_accel = h1.t_a;
-  times.t_v = tv;
-  times.t_j_decel = h2.t_j;
-  times.t_a_decel = h2.t_a;
-  times.duration = h1.duration + tv + h2.duration;
-  profile.reset(p.current);
+  if (times) {
+    times->t_j_accel = h1.t_j;
+    times->t_a_accel = h1.t_a;
+    times->t_v = tv;
+    times->t_j_decel = h2.t_j;
+    times->t_a_decel = h2.t_a;
+    times->duration = h1.duration + tv + h2.duration;
+  }
   const double js = s * j;
-  profile.append(h1.t_j, js);
-  profile.append(h1.t_a, 0);
-  profile.append(h1.t_j, -js);
-  profile.append(tv, 0);
-  profile.append(h2.t_j, -js);
-  profile.append(h2.t_a, 0);
-  profile.append(h2.t_j, js);
+  c.n = 0;
+  c.family = Family::CruiseMax;
+  c.push(h1.t_j, js);
+  c.push(h1.t_a, 0);
+  c.push(h1.t_j, -js);
+  c.push(tv, 0);
+  c.push(h2.t_j, -js);
+  c.push(h2.t_a, 0);
+  c.push(h2.t_j, js);
+  c.duration = h1.duration + tv + h2.duration;
+  c.end_p = q.D;
+  c.end_v = 0;
+  c.end_a = 0;
+  return true;
+}
+
+}  // namespace detail
+
+Result solve_rest_to_rest(double start_position, double target_position, const AxisLimits& limits,
+                          RestToRestTimes& times, Profile& profile) noexcept {
+  AxisProblem p;
+  p.current.position = start_position;
+  p.target.position = target_position;
+  p.limits = limits;
+  const Validation v = validate(p);
+  if (!v.ok()) return v.code;
+  detail::Problem1 q;
+  q.D = target_position - start_position;
+  q.v_max = limits.max_velocity;
+  q.v_min = limits.min_velocity;
+  q.a_max = limits.max_acceleration;
+  q.a_min = limits.min_acceleration;
+  q.j = limits.max_jerk;
+  detail::Candidate c;
+  if (!detail::rest_to_rest_candidate(q, c, &times)) return Result::ErrorPositionUnreachable;
+  profile.reset(p.current);
+  for (int i = 0; i < c.n; ++i) profile.append(c.t[i], c.jerk[i]);
   return Result::Finished;
 }
 

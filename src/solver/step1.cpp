@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "prepared.hpp"
+#include "rest_to_rest.hpp"
 
 namespace softmotion {
 
@@ -106,6 +107,20 @@ Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durat
   detail::Prepared pr;
   const Result r = detail::prepare(problem, pr, validated);
   if (r != Result::Finished) return r;
+  const detail::Problem1& q = pr.q;
+  // (Not for a displacement within the position tolerance: the enumeration returns
+  // the empty profile there, already at the target; fuzzing found this path giving
+  // 6e-4 s for D = -1e-9 where the duration-set path gives 0.)
+  if (!durations && pr.brake.n == 0 && q.v0 == 0 && q.a0 == 0 && q.vf == 0 && q.af == 0 &&
+      std::fabs(q.D) > pr.tol.p) {
+    // Rest to rest: the paper's closed form (§III-A.2), no enumeration. With a
+    // duration set requested the general enumeration runs instead, which the
+    // tests compare against this closed form.
+    detail::Candidate c;
+    if (!detail::rest_to_rest_candidate(q, c)) return Result::ErrorPositionUnreachable;
+    detail::build_profile(pr, c, profile);
+    return Result::Finished;
+  }
   detail::CandidateList list;
   // The duration set needs every extremal; the optimum alone only the selected type.
   const detail::Types types = durations ? detail::Types::Both : detail::optimal_type(pr.q, pr.tol);
@@ -113,12 +128,34 @@ Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durat
     detail::sorted_candidates(pr, list, detail::Types::Both);  // rounding at the type boundary
   }
   if (list.n == 0) {
+    // A target within the position tolerance of where the velocity change alone
+    // ends: at positions of 1e12 that tolerance is 1e4, and the closed forms, which
+    // solve for the exact displacement, find nothing (fuzzing: a forward-only axis
+    // asked to end 3 ulps behind its start while accelerating to v_max). The
+    // velocity pulse is then a valid, time-optimal answer.
+    detail::Pulse pulse;
+    detail::velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, pulse);
+    detail::Candidate c;
+    c.n = 0;
+    c.family = detail::Family::Velocity;
+    for (int i = 0; i < 3; ++i) c.push(pulse.t[i], pulse.jerk[i]);
+    if (detail::is_valid(c, q, pr.tol)) {
+      detail::build_profile(pr, c, profile);
+      if (durations) {
+        *durations = DurationSet{};
+        durations->t_min = profile.duration();
+      }
+      return Result::Finished;
+    }
     if (!detail::position_reachable(pr)) return Result::ErrorPositionUnreachable;
     ++detail::stats().safety_net;
     double T;
-    if (!detail::safety_net_duration(pr, T)) return Result::ErrorNoSolution;
-    const Result r2 = detail::profile_for_duration(pr, T, profile);
-    if (r2 != Result::Finished) return Result::ErrorNoSolution;
+    if (!detail::safety_net_duration(pr, T)) return detail::fallback_failure(pr, 0.0);
+    Profile found;  // (aside: a failure leaves the caller's profile untouched)
+    const Result r2 = detail::profile_for_duration(pr, T, found);
+    // (ErrorOutOfRange passes through: the blend could not be computed accurately.)
+    if (r2 != Result::Finished) return r2 == Result::ErrorOutOfRange ? r2 : detail::fallback_failure(pr, T);
+    profile = found;
     if (durations) {
       *durations = DurationSet{};
       durations->t_min = profile.duration();
@@ -132,6 +169,11 @@ Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durat
     // The sum of the phases may differ from brake + extremal duration by an ulp;
     // callers compare T against t_min, so it must be the returned profile's duration.
     durations->t_min = profile.duration();
+    // That can move t_min an ulp past a blocked interval starting at the optimum;
+    // keep the invariant t_min <= blocked[0].lo (fuzzing).
+    if (durations->n_blocked > 0 && durations->blocked[0].lo < durations->t_min) {
+      durations->blocked[0].lo = durations->t_min;
+    }
   }
   return Result::Finished;
 }

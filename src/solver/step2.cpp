@@ -6,13 +6,13 @@
 // [P_min(T), P_max(T)] spanned by the extremal profiles of that duration
 // (duration_candidates). The target is reachable at T exactly when it lies in
 // that interval. The profile returned is, in order of preference:
-//   0. first, without computing any extremal profile, the paper's slowing
-//      velocity motion bracketed by the cruise levels v_min and v_max (the common
-//      case of a synchronised axis, at a fraction of the cost; not for
-//      rest-to-rest motions, which prefer 2.);
-//   1. the extremal profile itself when the target is an end of the interval;
-//   2. for rest-to-rest motions, the time-optimal profile stretched in time
-//      (paper §III-B.1: jerk, acceleration and velocity all scaled down);
+//   0. rest-to-rest motions: the closed-form optimum (paper §III-A.2) stretched
+//      in time (§III-B.1: jerk, acceleration and velocity all scaled down), for
+//      every T from the optimum on;
+//   1. otherwise first, without computing any extremal profile, the paper's
+//      slowing velocity motion bracketed by the cruise levels v_min and v_max (the
+//      common case of a synchronised axis, at a fraction of the cost);
+//   2. the extremal profile itself when the target is an end of the interval;
 //   3. the slowing velocity motion bracketed by the extremals' cruise levels
 //      (slow_cruise.cpp), 7 phases at most;
 //   4. the convex blend (1-λ) u_lo + λ u_hi of the two extremal jerk functions,
@@ -20,6 +20,7 @@
 #include <cmath>
 
 #include "prepared.hpp"
+#include "rest_to_rest.hpp"
 #include "slow_cruise.hpp"
 
 namespace softmotion {
@@ -46,6 +47,8 @@ Exact add(Exact a, double b) noexcept {
 bool less(const Exact& a, const Exact& b) noexcept { return a.hi < b.hi || (a.hi == b.hi && a.lo < b.lo); }
 double minus(const Exact& a, const Exact& b) noexcept { return (a.hi - b.hi) + (a.lo - b.lo); }
 
+constexpr double kEpsilon = 2.220446049250313e-16;  // DBL_EPSILON
+
 bool blend(const Prepared& pr, const Candidate& lo, const Candidate& hi, Profile& profile) noexcept {
   const double span = hi.end_p - lo.end_p;
   const double lambda = span > 0 ? (pr.q.D - lo.end_p) / span : 0.5;
@@ -70,7 +73,14 @@ bool blend(const Prepared& pr, const Candidate& lo, const Candidate& hi, Profile
     if (less(end, next)) next = end;
     const double jl = il < lo.n ? lo.jerk[il] : 0.0;
     const double jh = ih < hi.n ? hi.jerk[ih] : 0.0;
-    if (!profile.append(minus(next, t), (1 - lambda) * jl + lambda * jh)) return false;
+    // Opposite jerks blended about half and half cancel to rounding noise (1e-17 of
+    // a jerk of 0.05), not to 0. Such a phase leaves an acceleration residue of
+    // 1e-16 that no later phase snaps away (core/integrate.hpp snaps relative to
+    // the summands), and a long cruise turns it into a drift: fuzzing found a blend
+    // ending 3e3 units off its target after a cruise of 1.3e10 s. Noise is zero.
+    const double jb = (1 - lambda) * jl + lambda * jh;
+    const double jerk = std::fabs(jb) <= 8 * kEpsilon * (std::fabs(jl) + std::fabs(jh)) ? 0.0 : jb;
+    if (!profile.append(minus(next, t), jerk)) return false;
     t = next;
   }
   return true;
@@ -90,6 +100,26 @@ Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noex
     return Result::ErrorDurationInfeasible;
   }
   const bool rest_to_rest = is_rest_to_rest(q);
+  if (rest_to_rest) {
+    // A rest-to-rest motion takes every duration from its optimum on (it can wait
+    // at rest) and no shorter one; the softest profile of duration T is the
+    // closed-form optimum stretched in time, x(t) -> x(t k) with k = T_opt / T <= 1:
+    // velocity scales by k, acceleration by k², jerk by k³ (paper §III-B.1).
+    Candidate c;
+    if (rest_to_rest_candidate(q, c) && c.duration > 0) {
+      if (T < c.duration * (1 - 1e-12)) return Result::ErrorDurationInfeasible;
+      const double k = c.duration < T ? c.duration / T : 1.0;
+      for (int i = 0; i < c.n; ++i) {
+        c.t[i] /= k;
+        c.jerk[i] *= k * k * k;
+      }
+      if (is_valid(c, q, pr.tol)) {
+        c.family = Family::Scaled;
+        build_profile(pr, c, profile);
+        return Result::Finished;
+      }
+    }
+  }
   Candidate slow;
   // Cheap first try (no extremal profiles): the slowing velocity motion bracketed
   // by v_min and v_max. Rest-to-rest motions prefer the time-scaled optimum below.
@@ -110,30 +140,23 @@ Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noex
     build_profile(pr, hi, profile);
     return Result::Finished;
   }
-  if (rest_to_rest) {
-    CandidateList list;
-    if (sorted_candidates(pr, list) > 0 && list.c[0].duration > 0 && list.c[0].duration <= T) {
-      // x(t) -> x(t k) with k = T_opt / T <= 1: velocity scales by k, acceleration by k², jerk by k³.
-      Candidate c = list.c[0];
-      const double k = c.duration / T;
-      for (int i = 0; i < c.n; ++i) {
-        c.t[i] /= k;
-        c.jerk[i] *= k * k * k;
-      }
-      if (is_valid(c, q, pr.tol)) {
-        c.family = Family::Scaled;
-        build_profile(pr, c, profile);
-        return Result::Finished;
-      }
-    }
-  }
   if (slow_cruise(q, T, lo, hi, pr.tol, slow)) {
     ++stats().slow_cruise;
     build_profile(pr, slow, profile);
     return Result::Finished;
   }
   ++stats().blend;
-  if (!blend(pr, lo, hi, profile)) return Result::ErrorNoSolution;
+  // The blend is valid by convexity in exact arithmetic; in floating point it must
+  // still be checked. Fuzzing found blends of motions travelling 1e12 (a start at
+  // -9.4e5 with accelerations of 0.25) that ended 406 away from their target.
+  // (Built aside: a refused blend leaves the caller's profile untouched.)
+  Profile blended;
+  // (The blend (1-λ) lo + λ hi carries the rounding of both extremals' end positions:
+  // at T = 9654 s they lie 5e9 apart around a target at 0, fuzzing.)
+  if (!blend(pr, lo, hi, blended) || !reaches_target(pr, blended, std::fabs(lo.end_p) + std::fabs(hi.end_p))) {
+    return fallback_failure(pr, T + pr.brake.duration);
+  }
+  profile = blended;
   return Result::Finished;
 }
 
@@ -158,6 +181,10 @@ Result for_duration(const AxisProblem& problem, double duration, Profile& profil
 }  // namespace detail
 
 Result solve_for_duration(const AxisProblem& problem, double duration, Profile& profile) noexcept {
+  // A caller may impose at most tolerance::kMaxDuration (a requested 1e300 s is a
+  // units mistake, not a motion). The N-axis layer, which may have to stretch an
+  // axis to another axis's longer optimum, checks that bound itself.
+  if (duration > tolerance::kMaxDuration) return Result::ErrorInvalidDuration;
   return detail::for_duration(problem, duration, profile, false);
 }
 

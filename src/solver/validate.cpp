@@ -1,6 +1,7 @@
 // softmotion — input validation (STYLE.md §3.4): never clamp, report the field and the axis.
 #include <cmath>
 
+#include "brake.hpp"
 #include "softmotion/core/tolerance.hpp"
 #include "softmotion/solver/solver.hpp"
 #include "validate_internal.hpp"
@@ -59,6 +60,40 @@ Validation check_target_kinematics(double vf, double af, const AxisLimits& l, in
   return Validation{};
 }
 
+Validation check_brake_range(const State& current, const AxisLimits& L, int axis) noexcept {
+  // A start state outside the limits is valid input: the profile brakes first
+  // (ALGORITHM.md §5). But with a tiny jerk limit and a large excess acceleration
+  // (fuzzing found a0 = 1.9e6 with j_max = 0.63) the brake alone lasts 1e11 s and
+  // travels 1e23 units: no double-precision profile meets the end-state tolerances
+  // out there, and the solver used to return such a profile as Finished, ending
+  // 1e31 away from the target. Refuse it as out of range instead (the report
+  // names the start value that needs the brake; describe() explains).
+  const Lim l{L.max_velocity, L.min_velocity, L.max_acceleration, L.min_acceleration, L.max_jerk};
+  Problem1 q;
+  q.v_max = l.v_max;
+  q.v_min = l.v_min;
+  q.a_max = l.a_max;
+  q.a_min = l.a_min;
+  q.j = l.j;
+  Tolerances tol = make_tolerances(q, std::fabs(current.position));
+  widen_for_start(tol, current.velocity, current.acceleration, q.j);
+  if (in_admissible_set(current.velocity, current.acceleration, l, tol)) return Validation{};  // no brake
+  // While the acceleration returns toward zero the velocity moves on by a0²/(2 j):
+  // beyond kMaxMagnitude nothing after it is representable either.
+  const bool excursion = current.acceleration * current.acceleration / (2 * l.j) > tolerance::kMaxMagnitude;
+  Brake b;
+  // (Otherwise a brake that cannot be computed is the solver's ErrorNoSolution, not a range error.)
+  if (!excursion &&
+      (!compute_brake(current.velocity, current.acceleration, l, tol, b) ||
+       (std::fabs(b.p) <= tolerance::kMaxMagnitude && std::fabs(current.position + b.p) <= tolerance::kMaxMagnitude))) {
+    return Validation{};
+  }
+  const bool acceleration_outside = current.acceleration > l.a_max + tol.a_limit || current.acceleration < l.a_min - tol.a_limit;
+  return acceleration_outside
+             ? Validation{Result::ErrorOutOfRange, Field::CurrentAcceleration, axis, current.acceleration, tolerance::kMaxMagnitude}
+             : Validation{Result::ErrorOutOfRange, Field::CurrentVelocity, axis, current.velocity, tolerance::kMaxMagnitude};
+}
+
 }  // namespace detail
 
 Validation validate(const AxisLimits& l, int axis) noexcept {
@@ -78,6 +113,12 @@ Validation validate(const AxisLimits& l, int axis) noexcept {
     return Validation{Result::ErrorInvalidLimit, Field::MinAcceleration, axis, l.min_acceleration, 0.0};
   }
   if (!(l.max_jerk > 0)) return Validation{Result::ErrorInvalidLimit, Field::MaxJerk, axis, l.max_jerk, 0.0};
+  for (int i = 0; i < 5; ++i) {
+    // Nonzero limits below kMinLimit (tolerance.hpp): out of range, not a sign error.
+    if (values[i] != 0 && std::fabs(values[i]) < tolerance::kMinLimit) {
+      return Validation{Result::ErrorOutOfRange, fields[i], axis, values[i], tolerance::kMinLimit};
+    }
+  }
   return Validation{};
 }
 
@@ -88,7 +129,9 @@ Validation validate(const AxisProblem& p, int axis) noexcept {
   if (!v.ok()) return v;
   v = validate(p.limits, axis);
   if (!v.ok()) return v;
-  return detail::check_target_kinematics(p.target.velocity, p.target.acceleration, p.limits, axis);
+  v = detail::check_target_kinematics(p.target.velocity, p.target.acceleration, p.limits, axis);
+  if (!v.ok()) return v;
+  return detail::check_brake_range(p.current, p.limits, axis);
 }
 
 }  // namespace softmotion

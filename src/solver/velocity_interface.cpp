@@ -18,6 +18,7 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
   if (v.ok()) v = check_value(af, Field::TargetAcceleration, -1);
   if (v.ok()) v = validate(L, -1);
   if (v.ok()) v = check_target_kinematics(vf, af, L, -1);
+  if (v.ok()) v = check_brake_range(current, L, -1);
   if (!v.ok()) return v.code;
   const Lim lim{L.max_velocity, L.min_velocity, L.max_acceleration, L.min_acceleration, L.max_jerk};
   Problem1& q = out.q;
@@ -27,6 +28,7 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
   q.a_min = lim.a_min;
   q.j = lim.j;
   out.tol = make_tolerances(q, std::fabs(current.position));
+  widen_for_start(out.tol, current.velocity, current.acceleration, q.j);
   if (!compute_brake(current.velocity, current.acceleration, lim, out.tol, out.brake)) return Result::ErrorNoSolution;
   q.D = 0;
   q.vf = vf;
@@ -38,7 +40,7 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
   // may give the shorter whole motion (it continues at the limit without a dip).
   Brake corner;
   if (!compute_brake(current.velocity, current.acceleration, lim, out.tol, corner, BrakeKind::Corner) ||
-      corner.duration == out.brake.duration) {
+      corner.duration == out.brake.duration || std::fabs(corner.p) > tolerance::kMaxMagnitude) {
     return Result::Finished;
   }
   Pulse p1, p2;

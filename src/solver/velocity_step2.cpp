@@ -220,7 +220,7 @@ void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, 
 
 Result solve_velocity_for_duration(const State& current, double target_velocity, double target_acceleration,
                                    const AxisLimits& L, double duration, Profile& profile) noexcept {
-  if (!std::isfinite(duration) || duration < 0) {
+  if (!std::isfinite(duration) || duration < 0 || duration > tolerance::kMaxDuration) {  // as solve_for_duration
     const Validation v = detail::check_state(current, Field::CurrentPosition, -1);
     return v.ok() ? Result::ErrorInvalidDuration : v.code;
   }

@@ -47,8 +47,8 @@ State integrate_independently(const Profile& profile) {
   const AxisLimits& l = problem.limits;
   const double vs = std::fmax(l.max_velocity, -l.min_velocity);
   const double as = std::fmax(l.max_acceleration, -l.min_acceleration);
-  const double tv = tolerance::scaled(tolerance::kLimit, vs);
-  const double ta = tolerance::scaled(tolerance::kLimit, as);
+  const double tv0 = tolerance::scaled(tolerance::kLimit, vs);
+  const double ta0 = tolerance::scaled(tolerance::kLimit, as);
   auto fail = [&](const std::string& msg) {
     return ::testing::AssertionFailure() << msg << "\n  problem " << describe_problem(problem) << "\n  "
                                          << profile.phase_count() << " phases (" << profile.brake_phase_count()
@@ -63,6 +63,9 @@ State integrate_independently(const Profile& profile) {
   double t0 = 0;
   double path = 0;             // approximate distance travelled so far
   double velocity_travel = 0;  // approximate total velocity change so far
+  double velocity_drift = 0;   // that velocity change times the time it is carried on
+  // Acceleration changes |j_k| t_k, ending at τ_k: sums of Δ, Δ τ, Δ τ² (see the end check).
+  double accel_s0 = 0, accel_s1 = 0, accel_s2 = 0;
   for (int i = 0; i < profile.phase_count(); ++i) {
     const Phase ph = profile.phase(i);
     if (!(ph.duration >= 0) || !std::isfinite(ph.duration)) return fail("phase " + std::to_string(i) + " has a bad duration");
@@ -74,6 +77,10 @@ State integrate_independently(const Profile& profile) {
       // Exact velocity extremum inside the phase plus dense samples.
       auto check_state = [&](const LState& x, double at) -> std::string {
         const double v = static_cast<double>(x.v), a = static_cast<double>(x.a);
+        // Beyond kLimit: the rounding carried on from earlier phases (see the end check).
+        const double carried_v = tolerance::kTravelRelative * (velocity_travel + std::fmax(0.0, at * accel_s0 - accel_s1));
+        const double carried_a = tolerance::kTravelRelative * accel_s0;
+        const double tv = tv0 + carried_v, ta = ta0 + carried_a;
         char buf[160];
         if (v > l.max_velocity + tv || v < l.min_velocity - tv) {
           std::snprintf(buf, sizeof buf, "velocity %.17g outside [%.17g, %.17g] at t = %.17g", v, l.min_velocity,
@@ -107,20 +114,44 @@ State integrate_independently(const Profile& profile) {
     // Rounding of the library's double accumulation grows with the path length.
     path += static_cast<double>((fabsl(s.v) + fabsl(m.v)) * mid);
     const double pscale = std::fabs(static_cast<double>(m.p)) + std::fabs(problem.target.position) + 1 + 1e-3 * path;
-    if (std::fabs(smp.position - static_cast<double>(m.p)) > 1e-9 * pscale ||
-        std::fabs(smp.velocity - static_cast<double>(m.v)) > 1e-9 * (vs + std::fabs(static_cast<double>(m.v)))) {
+    // Rounding carried on from earlier phases (the end check below explains the terms).
+    const double tm = t0 + static_cast<double>(mid);
+    const double accel_v = std::fmax(0.0, tm * accel_s0 - accel_s1);
+    const double accel_p = std::fmax(0.0, 0.5 * (tm * tm * accel_s0 - 2 * tm * accel_s1 + accel_s2));
+    const double drift =
+        tolerance::kTravelRelative * (velocity_drift + velocity_travel * static_cast<double>(mid) + accel_p);
+    if (std::fabs(smp.position - static_cast<double>(m.p)) > 1e-9 * pscale + drift ||
+        std::fabs(smp.velocity - static_cast<double>(m.v)) >
+            1e-9 * (vs + std::fabs(static_cast<double>(m.v))) + tolerance::kTravelRelative * accel_v) {
       return fail("Profile::at_time disagrees with the integration in phase " + std::to_string(i));
     }
     const LState e = step(s, ph.duration, ph.jerk);
     path += static_cast<double>((fabsl(m.v) + fabsl(e.v)) * mid);
+    // The velocity may be off by kTravelRelative * velocity_travel (tolerance.hpp), and
+    // such an error moves the position by itself times the time it persists.
+    velocity_drift += velocity_travel * ph.duration;
     velocity_travel += static_cast<double>((fabsl(s.a) + 2 * fabsl(m.a) + fabsl(e.a)) * mid / 2);
     s = e;
     t0 += ph.duration;
+    const double da = std::fabs(ph.jerk) * ph.duration;
+    accel_s0 += da;
+    accel_s1 += da * t0;
+    accel_s2 += da * t0 * t0;
   }
   if (options.check_end) {
+    // An acceleration reached by a jerk ramp carries the rounding of the change,
+    // about kTravelRelative * Δ: an acceleration ramped by 3e3 and then held for
+    // 2.5e3 s puts the exact-arithmetic end 2e-7 from the stored double states
+    // (fuzzing). With T the duration: Σ Δ_k (T - τ_k) on the velocity and
+    // Σ Δ_k (T - τ_k)² / 2 on the position.
+    const double T = t0;
+    const double accel_v = std::fmax(0.0, T * accel_s0 - accel_s1);
+    const double accel_p = std::fmax(0.0, 0.5 * (T * T * accel_s0 - 2 * T * accel_s1 + accel_s2));
     const double pscale = std::fmax(std::fabs(problem.current.position), std::fabs(problem.target.position));
-    const double tp = tolerance::scaled(tolerance::kPosition, pscale) + tolerance::kTravelRelative * path;
-    const double tvv = tolerance::scaled(tolerance::kVelocity, vs) + tolerance::kTravelRelative * velocity_travel;
+    const double tp = tolerance::scaled(tolerance::kPosition, pscale) +
+                      tolerance::kTravelRelative * (path + velocity_drift + accel_p);
+    const double tvv =
+        tolerance::scaled(tolerance::kVelocity, vs) + tolerance::kTravelRelative * (velocity_travel + accel_v);
     const double taa = tolerance::scaled(tolerance::kAcceleration, as);
     const double p = static_cast<double>(s.p), v = static_cast<double>(s.v), a = static_cast<double>(s.a);
     if (options.check_position && std::fabs(p - problem.target.position) > tp) {

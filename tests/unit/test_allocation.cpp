@@ -8,6 +8,7 @@
 #include <new>
 
 #include "softmotion/softmotion.hpp"
+#include "support/pose_checks.hpp"
 #include "support/random_inputs.hpp"
 
 namespace {
@@ -95,6 +96,51 @@ TEST(AllocationTest, DynamicTrajectoryAllocatesOnlyWhenResized) {
   ASSERT_EQ(calculate(bigger, t), Result::Finished);
   EXPECT_GT(c.count(), 0);  // resized from 6 to 7 axes
   EXPECT_EQ(t.axes(), 7);
+}
+
+TEST(AllocationTest, PosePlanningAndOnlinePoseUpdatesAllocateNothing) {
+  Rng rng(test_seed() + 720);
+  std::vector<PoseInput> inputs;
+  for (int i = 0; i < 300; ++i) {
+    PoseInput in;
+    in.limits = random_pose_limits(rng, rng.chance(0.3));
+    in.current_pose = Pose{random_vector(rng, -1, 1), random_quaternion(rng)};
+    in.target_pose = Pose{random_vector(rng, -1, 1), random_quaternion(rng)};
+    if (i % 2) {  // a general start: the rotation-vector formulation
+      in.current_twist.angular = random_in_ball(rng, in.limits.max_angular_velocity);
+      in.current_twist_rate.angular = random_in_ball(rng, 0.5 * in.limits.max_angular_acceleration);
+    }
+    if (i % 3 == 0) in.control_interface = ControlInterface::Velocity;
+    in.target_twist.angular = random_in_ball(rng, in.limits.max_angular_velocity);
+    inputs.push_back(in);
+  }
+  PoseTrajectory t;
+  PoseOnlineGenerator gen(0.01);
+  PoseOutput out;
+  long ok = 0;
+  {
+    Counting c;
+    for (const PoseInput& in : inputs) ok += plan_pose(in, t) == Result::Finished;
+    EXPECT_EQ(c.count(), 0);
+  }
+  EXPECT_EQ(ok, 300);
+  // Online: a new target (pose or twist) and limits every 7 cycles, the output fed back.
+  PoseInput in = inputs[0];
+  long cycles = 0;
+  Counting c;
+  for (std::size_t k = 0; k < inputs.size(); ++k) {
+    const PoseInput& next = inputs[k];
+    in.target_pose = next.target_pose;
+    in.target_twist = next.target_twist;
+    in.control_interface = next.control_interface;
+    in.limits = next.limits;  // new limits too (within them, or braking into them)
+    for (int s = 0; s < 7; ++s) {
+      cycles += succeeded(gen.update(in, out));
+      out.pass_to_input(in);
+    }
+  }
+  EXPECT_EQ(c.count(), 0);
+  EXPECT_EQ(cycles, 7 * 300);
 }
 
 }  // namespace

@@ -29,8 +29,12 @@ TEST(SolverTest, PaperPointToPointLasts1833Milliseconds) {
   // 0.15 m with the paper's limits: T_j = A/J = 1/3, T_a = V/A - A/J = 1/6,
   // each half covers 0.0625 m, so T_v = 0.025/0.15 = 1/6; T = 4 T_j + 2 T_a + T_v = 11/6.
   const AxisProblem p = problem({0, 0, 0}, {0.15, 0, 0});
+  // With a duration set requested, solve_min_time runs the general enumeration
+  // (without, a rest-to-rest problem takes the closed form itself).
   Profile general;
-  ASSERT_EQ(solve_min_time(p, general), Result::Finished);
+  DurationSet set;
+  ASSERT_EQ(solve_min_time(p, general, &set), Result::Finished);
+  EXPECT_EQ(set.n_blocked, 0);
   EXPECT_NEAR(general.duration(), 11.0 / 6.0, 1e-12);
   EXPECT_TRUE(ProfileIsValid(general, p));
 
@@ -50,9 +54,13 @@ TEST(SolverTest, RestToRestClosedFormAgreesWithTheGeneralSolverBackwardsAndAsymm
   AxisLimits l{2.0, -1.0, 1.5, -0.5, 3.0};
   for (double target : {-3.0, -0.01, 0.02, 0.7, 5.0}) {
     const AxisProblem p = problem({1.0, 0, 0}, {target, 0, 0}, l);
-    Profile general, closed;
+    Profile general, closed, fast;
     RestToRestTimes times;
-    ASSERT_EQ(solve_min_time(p, general), Result::Finished) << target;
+    DurationSet set;
+    ASSERT_EQ(solve_min_time(p, general, &set), Result::Finished) << target;  // the general enumeration
+    ASSERT_EQ(solve_min_time(p, fast), Result::Finished) << target;           // the closed form
+    EXPECT_NEAR(fast.duration(), general.duration(), 1e-10) << target;
+    EXPECT_TRUE(ProfileIsValid(fast, p)) << target;
     ASSERT_EQ(solve_rest_to_rest(1.0, target, l, times, closed), Result::Finished) << target;
     EXPECT_NEAR(closed.duration(), general.duration(), 1e-10) << target;
     EXPECT_TRUE(ProfileIsValid(closed, p)) << target;

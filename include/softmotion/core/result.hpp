@@ -79,6 +79,28 @@ enum class Field : int {
   NormMaxJerk,
   PerAxisControlInterface,
   DurationSets,
+  // Pose layer (pose/pose_types.hpp); names as the CLI's pose problems spell them.
+  CurrentPosePosition,        ///< current_pose.position
+  TargetPosePosition,         ///< target_pose.position
+  CurrentTwistLinear,         ///< current_twist.linear
+  CurrentTwistAngular,        ///< current_twist.angular
+  CurrentTwistRateLinear,     ///< current_twist_rate.linear
+  CurrentTwistRateAngular,    ///< current_twist_rate.angular
+  TargetTwistLinear,          ///< target_twist.linear
+  TargetTwistAngular,         ///< target_twist.angular
+  TargetTwistRateLinear,      ///< target_twist_rate.linear
+  TargetTwistRateAngular,     ///< target_twist_rate.angular
+  LinearMaxVelocity,          ///< linear_limits.max_velocity (per axis)
+  LinearMaxAcceleration,      ///< linear_limits.max_acceleration
+  LinearMaxJerk,              ///< linear_limits.max_jerk
+  LinearNormMaxVelocity,      ///< linear_norm_limits.max_velocity (|v|)
+  LinearNormMaxAcceleration,  ///< linear_norm_limits.max_acceleration
+  LinearNormMaxJerk,          ///< linear_norm_limits.max_jerk
+  AngularMaxVelocity,         ///< angular_limits.max_velocity (|ω|)
+  AngularMaxAcceleration,     ///< angular_limits.max_acceleration (|α|)
+  AngularMaxJerk,             ///< angular_limits.max_jerk (|dα/dt|)
+  PoseSynchronization,        ///< synchronization of a pose move ("time" or "phase")
+  IntermediatePoses,          ///< intermediate_poses (the via poses of a pose path)
 };
 
 /// Input-field name as the CLI and the docs spell it, e.g. `"target_velocity"`.
@@ -93,6 +115,7 @@ struct Validation {
   double value = 0.0;              ///< The offending value.
   double bound = 0.0;              ///< The bound it violates (when there is one).
 
+  /// True when the input passed every check.
   [[nodiscard]] constexpr bool ok() const noexcept { return code == Result::Finished; }
 };
 

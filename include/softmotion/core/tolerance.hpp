@@ -16,6 +16,13 @@ inline constexpr double kAcceleration = 1e-10; ///< |a(T) - a_target|
 /// Rounding grows with the distance a motion travels, not with where it ends: the
 /// end position of a motion that travels L (and the end velocity of one whose
 /// velocity changes by a total of L) may also differ by kTravelRelative * L.
+/// Such errors are carried on for the rest of the motion: a velocity error (this
+/// factor times the velocity change so far) for the remaining time, an acceleration
+/// error (this factor times the acceleration change, |jerk| × ramp time) for the
+/// remaining time in the velocity and half its square in the position. A brake from
+/// 1e5 followed by a cruise of 1e6 s, or a ramp of 3e3 followed by a hold of 2.5e3 s,
+/// ends 1e-5 / 2e-7 from its target in exact arithmetic (the stored double states,
+/// which at_time evaluates, reach it).
 /// It matters only beyond the supported range (travel far above 1e4).
 inline constexpr double kTravelRelative = 1e-14;
 
@@ -23,13 +30,35 @@ inline constexpr double kTravelRelative = 1e-14;
 /// limits of order 1, relative above): the rounding of the closed forms.
 inline constexpr double kLimit = 1e-12;
 
+/// The excess the solver itself accepts when it tests a candidate: half of kLimit.
+/// Its double-precision test and a caller's (or the tests' long-double) evaluation
+/// of the same profile differ by rounding, so a candidate accepted right at kLimit
+/// could be reported just above it — the long sweeps found cruises at v_min reached
+/// through a 4e-12 dip (1.0009e-12 over the limit, as at_time evaluates it) instead
+/// of a 1.5 µs hold at v_min. With half, the margin covers that rounding.
+inline constexpr double kLimitSolver = kLimit / 2;
+
 /// Largest magnitude of any input value. Beyond it the input is rejected with
 /// `Result::ErrorOutOfRange` rather than risking overflow in the closed forms.
 inline constexpr double kMaxMagnitude = 1e12;
 
+/// Smallest magnitude of a nonzero limit (`min_velocity = 0` stays allowed). Below
+/// it the ratios of the inputs to the limits (durations like a/j_max, distances like
+/// v²/a_max) leave the range double precision resolves — fuzzing found a jerk limit
+/// of 1e-323 answered with a profile 1e-3 off its target — so the input is
+/// rejected with `Result::ErrorOutOfRange`. The supported range starts at 1e-3.
+inline constexpr double kMinLimit = 1e-12;
+
 /// Longest duration a caller may request or impose [s] (minimum_duration, fixed
 /// durations). Motions the solver plans themselves may be longer (slow limits).
 inline constexpr double kMaxDuration = 1e6;
+
+/// Largest allowed | |q| - 1 | of an input orientation quaternion. Inside it the
+/// quaternion is normalised (q/|q| is the same rotation as q, so this changes no
+/// orientation; it removes rounding, e.g. of float32 data); beyond it the input is
+/// rejected with Result::ErrorNonUnitQuaternion: a quaternion that far from unit
+/// norm is a mistake (wrong component order, unnormalised data), not rounding.
+inline constexpr double kQuaternionNorm = 1e-6;
 
 /// `tol * max(1, |reference|)`.
 [[nodiscard]] constexpr double scaled(double tol, double reference) noexcept {

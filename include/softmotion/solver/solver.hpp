@@ -44,7 +44,9 @@ struct AxisProblem {
 
 /// Step 2: a valid profile reaching the target exactly at `duration` [s]
 /// (brake pre-profile included). Returns `ErrorDurationInfeasible` when no
-/// valid profile has that duration (shorter than the minimum, or blocked).
+/// valid profile has that duration (shorter than the minimum, or blocked), and
+/// `ErrorInvalidDuration` when it is negative, not finite or above
+/// tolerance::kMaxDuration.
 ///
 /// Among the valid profiles the solver prefers soft ones (docs/math/step2.md):
 /// time-scaling of the optimal profile for rest-to-rest motions, the paper's
@@ -79,7 +81,8 @@ namespace detail {
 /// exactly at `duration`, position free. The shape is the time-optimal pulse with
 /// the jerk lowered as far as the duration allows (softest), or, when that shape
 /// cannot last long enough, other closed-form shapes (docs/math/velocity_durations.md).
-/// Durations outside the set `solve_velocity` reports give `ErrorDurationInfeasible`.
+/// Durations outside the set `solve_velocity` reports give `ErrorDurationInfeasible`;
+/// negative, non-finite ones and those above tolerance::kMaxDuration `ErrorInvalidDuration`.
 [[nodiscard]] SOFTMOTION_API Result solve_velocity_for_duration(const State& current, double target_velocity,
                                                                 double target_acceleration, const AxisLimits& limits,
                                                                 double duration, Profile& profile) noexcept;

@@ -133,9 +133,20 @@ template <int N>
     for (int k = 0; k < 3; ++k) {
       if (!std::isfinite(v[k])) return Validation{Result::ErrorNotFinite, f[k], -1, v[k], 0.0};
       if (!(v[k] > 0) || v[k] > tolerance::kMaxMagnitude) return Validation{Result::ErrorInvalidLimit, f[k], -1, v[k], 0.0};
+      if (v[k] < tolerance::kMinLimit) return Validation{Result::ErrorOutOfRange, f[k], -1, v[k], tolerance::kMinLimit};
     }
   }
   for (int i = 0; i < n; ++i) {
+    if (in.interface_of(i) == ControlInterface::Velocity) {
+      // A velocity-controlled axis ignores its target position, but a NaN or a huge
+      // value there is a mistake in the caller's data, not something to accept
+      // silently (the CLI refuses it too).
+      const double x = in.target_position[i];
+      if (!std::isfinite(x)) return Validation{Result::ErrorNotFinite, Field::TargetPosition, i, x, 0.0};
+      if (std::fabs(x) > tolerance::kMaxMagnitude) {
+        return Validation{Result::ErrorOutOfRange, Field::TargetPosition, i, x, tolerance::kMaxMagnitude};
+      }
+    }
     const Validation v = validate(detail::axis_problem(in, i), i);
     if (!v.ok()) return v;
   }
@@ -151,8 +162,9 @@ template <int N>
 ///
 /// Returns `Finished`, an input error, `ErrorPositionUnreachable` (forward-only
 /// axis), `ErrorNoCommonDuration` (forward-only axes whose bounded duration sets
-/// do not meet) or, with None, `ErrorDurationInfeasible` (an axis that cannot last
-/// minimum_duration). `details`, when given, receives the code with the offending
+/// do not meet, or a common duration beyond tolerance::kMaxDuration that some axis
+/// would have to be stretched to) or, with None, `ErrorDurationInfeasible` (an axis
+/// that cannot last minimum_duration). `details`, when given, receives the code with the offending
 /// field and axis. `noexcept`; no allocation for a fixed N (a Dynamic trajectory is
 /// resized, allocating, when its axis count differs from the input's).
 template <int N>
@@ -191,6 +203,9 @@ template <int N>
         T = set.next_feasible(T);
       }
       if (!std::isfinite(T)) return fail(Result::ErrorNoCommonDuration, Field::MinimumDuration, -1, T);
+      if (T > tolerance::kMaxDuration && std::fabs(T - line.duration()) > 1e-9 * T) {
+        return fail(Result::ErrorNoCommonDuration, Field::Duration, -1, T);
+      }
       if (!detail::accepts(set, line.duration(), T) ||
           (std::fabs(T - line.duration()) > 1e-9 * (T > 1 ? T : 1) &&
            solve_for_duration(lp.line, T, line) != Result::Finished)) {
@@ -297,7 +312,9 @@ template <int N>
           Ti = set.next_feasible(in.minimum_duration);
           r = std::isfinite(Ti) ? solve_at(i, Ti) : Result::ErrorDurationInfeasible;
         }
-        if (!std::isfinite(Ti)) return fail(Result::ErrorDurationInfeasible, Field::MinimumDuration, i, in.minimum_duration);
+        if (!std::isfinite(Ti) || Ti > tolerance::kMaxDuration) {  // (beyond it step 2 refuses: docs/errors.md)
+          return fail(Result::ErrorDurationInfeasible, Field::MinimumDuration, i, in.minimum_duration);
+        }
         if (r != Result::Finished) return fail(Result::ErrorNoSolution, Field::Duration, i, Ti);
       }
       duration = std::fmax(duration, prof.duration());
@@ -335,6 +352,9 @@ template <int N>
     for (int i = 0; i < n && refused < 0; ++i) {
       if (!detail::synchronised(in, i)) continue;
       if (std::fabs(T - Access::profile(traj, i).duration()) <= 1e-9 * (T > 1 ? T : 1)) continue;  // optimal at T
+      // No axis is stretched beyond the longest supported duration (an axis whose own
+      // optimum is longer still gets it, unsynchronised or alone).
+      if (T > tolerance::kMaxDuration) return fail(Result::ErrorNoCommonDuration, Field::Duration, i, T);
       if (solve_at(i, T) != Result::Finished) refused = i;
     }
     if (refused < 0) {
