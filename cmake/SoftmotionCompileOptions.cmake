@@ -14,10 +14,15 @@ elseif(MSVC)
 endif()
 
 add_library(softmotion_sanitizers INTERFACE)
-if(SOFTMOTION_SANITIZE)
+if(SOFTMOTION_SANITIZE OR SOFTMOTION_FUZZ)
   target_compile_options(softmotion_sanitizers INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(softmotion_sanitizers INTERFACE -fsanitize=address,undefined)
+endif()
+if(SOFTMOTION_FUZZ)
+  # libFuzzer's coverage feedback for the library and the test support too, not
+  # only for the harness files (tests/fuzz links -fsanitize=fuzzer itself).
+  target_compile_options(softmotion_sanitizers INTERFACE -fsanitize=fuzzer-no-link)
 endif()
 
 # The installed library cannot link the two interface targets above (they are not
@@ -26,4 +31,10 @@ function(softmotion_apply_internal_options target)
   target_compile_options(${target} PRIVATE $<TARGET_PROPERTY:softmotion_warnings,INTERFACE_COMPILE_OPTIONS>
                                            $<TARGET_PROPERTY:softmotion_sanitizers,INTERFACE_COMPILE_OPTIONS>)
   target_link_options(${target} PRIVATE $<TARGET_PROPERTY:softmotion_sanitizers,INTERFACE_LINK_OPTIONS>)
+  if(SOFTMOTION_SANITIZE OR SOFTMOTION_FUZZ)
+    # A sanitized static library cannot be linked without the sanitizer runtimes, so
+    # every consumer needs them: the examples, the package tests' consumers, an
+    # install of this build. (PRIVATE link options of a static library reach no one.)
+    target_link_options(${target} INTERFACE -fsanitize=address,undefined)
+  endif()
 endfunction()

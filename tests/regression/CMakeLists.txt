@@ -5,3 +5,7 @@ target_link_libraries(test_regression PRIVATE softmotion_test_support GTest::gte
 target_compile_definitions(test_regression PRIVATE
   SOFTMOTION_REGRESSION_FILE="${CMAKE_CURRENT_SOURCE_DIR}/solver_cases.csv")
 gtest_discover_tests(test_regression PROPERTIES LABELS regression DISCOVERY_TIMEOUT 60)
+
+# Fuzzer findings the CSV cannot hold: beyond-range one-axis cases (a valid profile or
+# a clear code), multi-axis, path and CLI cases. Checked with tests/fuzz/fuzz_check.hpp.
+softmotion_add_test(test_fuzz_regression LABEL regression SOURCES test_fuzz_regression.cpp)

@@ -1,0 +1,256 @@
+// softmotion fuzzing — what every harness checks on every answer, and how it reports.
+//
+// A finding prints what was wrong and the whole input at %.17g (one-axis problems
+// as a row of tests/regression/solver_cases.csv), then aborts: libFuzzer saves the
+// bytes as crash-<sha1> and the input can be replayed with `<harness> crash-<sha1>`.
+//
+// Validity is judged by the same independent checker as the unit and property
+// tests (tests/support/reference.hpp: long-double re-integration, the limits at
+// dense samples and at the velocity extrema inside phases, the end state against
+// the target within core/tolerance.hpp), so a fuzz finding and a test failure
+// mean the same thing.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "softmotion/core/integrate.hpp"
+#include "softmotion/core/result.hpp"
+#include "softmotion/core/tolerance.hpp"
+#include "softmotion/profile/duration_set.hpp"
+#include "softmotion/profile/profile.hpp"
+#include "support/random_problems.hpp"
+#include "support/reference.hpp"
+
+namespace softmotion::fuzz {
+
+/// Print the finding and the input, then abort (libFuzzer keeps the input).
+[[noreturn]] inline void finding(const std::string& what, const std::string& input) {
+  std::fprintf(stderr, "\n==== softmotion fuzz finding ====\n%s\ninput:\n%s\n================================\n",
+               what.c_str(), input.c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
+inline std::string number(double x) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+/// One-axis problem as a solver_cases.csv problem (p0 … j_max at %.17g).
+inline std::string row(const AxisProblem& p) { return "p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max = " + testing::csv_row(p); }
+
+/// -1xx: the input was refused.
+inline bool is_input_error(Result r) noexcept { return static_cast<int>(r) <= -100 && static_cast<int>(r) > -200; }
+
+/// |a - b| within the relative rounding the synchronisation layer allows (1e-9).
+inline bool close(double a, double b) noexcept { return std::fabs(a - b) <= 1e-9 * (1 + std::fabs(b)); }
+
+/// The message of a validation report names its field (and axis, when it has one).
+inline std::string message_problem(const Validation& v) {
+  const std::string m = describe(v);
+  if (m.empty()) return "empty message";
+  if (v.field != Field::None) {
+    std::string f = field_name(v.field);
+    if (v.axis >= 0) f += "[" + std::to_string(v.axis) + "]";
+    if (m.find(f) == std::string::npos) return "message \"" + m + "\" does not name " + f;
+  }
+  if (m.find("nan") != std::string::npos && std::isfinite(v.value) && std::isfinite(v.bound)) {
+    return "message \"" + m + "\" prints a NaN";
+  }
+  return {};
+}
+
+/// An input validate() rejects: the planner must answer with the same code and
+/// report (field and axis), and the message must name them.
+inline void check_rejection(const Validation& v, Result r, const Validation& details, const char* planner,
+                            const std::string& input) {
+  if (r != v.code || details.code != v.code || details.field != v.field || details.axis != v.axis) {
+    finding(std::string("validate() says ") + to_string(v.code) + " (" + describe(v) + "), " + planner + " " +
+                to_string(r) + " (" + describe(details) + ")",
+            input);
+  }
+  const std::string m = message_problem(v);
+  if (!m.empty()) finding(m, input);
+}
+
+/// Every phase finite, every stored state finite, duration finite and >= 0.
+inline std::string profile_finite(const Profile& p) {
+  if (!std::isfinite(p.duration()) || p.duration() < 0) return "duration " + number(p.duration());
+  for (int i = 0; i <= p.phase_count(); ++i) {
+    const State& s = p.phase_start_state(i);
+    if (!std::isfinite(s.position) || !std::isfinite(s.velocity) || !std::isfinite(s.acceleration)) {
+      return "state at phase " + std::to_string(i) + " not finite";
+    }
+    if (i < p.phase_count() && !(std::isfinite(p.phase(i).duration) && std::isfinite(p.phase(i).jerk))) {
+      return "phase " + std::to_string(i) + " not finite";
+    }
+  }
+  return {};
+}
+
+/// Distance and velocity change a profile travels (from its stored states).
+struct Travel {
+  double path = 0, velocity = 0;
+};
+inline Travel travel(const Profile& prof) noexcept {
+  Travel t;
+  for (int k = 0; k < prof.phase_count(); ++k) {
+    const State& s = prof.phase_start_state(k);
+    const State& e = prof.phase_start_state(k + 1);
+    const double d = prof.phase(k).duration;
+    t.path += std::fmax(std::fabs(e.position - s.position), 0.5 * (std::fabs(s.velocity) + std::fabs(e.velocity)) * d);
+    t.velocity += std::fmax(std::fabs(e.velocity - s.velocity), 0.5 * (std::fabs(s.acceleration) + std::fabs(e.acceleration)) * d);
+  }
+  return t;
+}
+
+/// ALGORITHM.md §8: limits in [1e-3, 1e6] (jerk up to 1e9; min_velocity may be 0),
+/// displacements up to 1e4, durations up to 1e4 s; start and target velocities and
+/// accelerations within 1e6. Positions may lie anywhere up to kMaxMagnitude (the
+/// tolerances scale with them).
+inline bool in_supported_range(const AxisProblem& p, double duration, bool check_position = true) noexcept {
+  const AxisLimits& l = p.limits;
+  auto within = [](double x, double lo, double hi) { return std::fabs(x) >= lo && std::fabs(x) <= hi; };
+  return within(l.max_velocity, 1e-3, 1e6) && (l.min_velocity == 0 || within(l.min_velocity, 1e-3, 1e6)) &&
+         within(l.max_acceleration, 1e-3, 1e6) && within(l.min_acceleration, 1e-3, 1e6) &&
+         within(l.max_jerk, 1e-3, 1e9) && (!check_position || std::fabs(p.target.position - p.current.position) <= 1e4) &&
+         std::fabs(p.current.velocity) <= 1e6 && std::fabs(p.current.acceleration) <= 1e6 &&
+         std::fabs(p.target.velocity) <= 1e6 && std::fabs(p.target.acceleration) <= 1e6 && duration <= 1e4;
+}
+
+/// ErrorOutOfRange for an input validate() accepted is a clean answer only beyond
+/// the supported range: the problem's values, or the motion, which must then last
+/// longer than 1e4 s. The latter is checked independently of the step-1 code that
+/// refused: step 2 must find no profile at any of 1e4, 5e3, 2.5e3, ... 10 s
+/// (a feasible set is [t_min, ∞) minus blocked intervals, so some probe hits it when
+/// t_min is well below 1e4).
+inline bool out_of_range_allowed(const AxisProblem& p) noexcept {
+  if (!in_supported_range(p, 0)) return true;
+  Profile prof;
+  for (double T = 1e4; T >= 10; T *= 0.5) {
+    if (solve_for_duration(p, T, prof) == Result::Finished) return false;
+  }
+  return true;
+}
+
+/// Validity as a user sees it (at_time on the stored double states), for answers
+/// beyond the supported range, where "a valid profile or a clear error" is the
+/// contract (ALGORITHM.md §8): the limits hold after the brake at phase borders,
+/// quarter points and the velocity extrema; the end state is the target within the
+/// scaled tolerances plus kTravelRelative times the distance (and velocity change)
+/// travelled. Unlike the reference checker it does not re-integrate in long double:
+/// out there the exact-arithmetic reading of the phases drifts from the double
+/// states by ε·|Δa|·T², which for a 1e10-s motion is no longer small.
+inline std::string own_arithmetic_problem(const Profile& prof, const AxisProblem& p, bool check_position) {
+  const AxisLimits& l = p.limits;
+  const double vs = std::fmax(l.max_velocity, -l.min_velocity), as = std::fmax(l.max_acceleration, -l.min_acceleration);
+  const double tv = tolerance::scaled(tolerance::kLimit, vs), ta = tolerance::scaled(tolerance::kLimit, as);
+  const State& s0 = prof.start_state();
+  if (s0.position != p.current.position || s0.velocity != p.current.velocity || s0.acceleration != p.current.acceleration) {
+    return "the profile does not start at the current state";
+  }
+  const Travel tr = travel(prof);
+  const double path = tr.path, vtravel = tr.velocity;
+  // Velocity and acceleration change before phase k, starting from the solver's own
+  // allowance for rounding of the start values (widen_for_start in src/solver/problem.hpp).
+  double v_so_far = std::fabs(p.current.velocity) + p.current.acceleration * p.current.acceleration / (2 * l.max_jerk);
+  double a_so_far = std::fabs(p.current.acceleration);
+  for (int k = 0; k < prof.phase_count(); ++k) {
+    const Phase ph = prof.phase(k);
+    const State& s = prof.phase_start_state(k);
+    const State& e = prof.phase_start_state(k + 1);
+    if (!(std::fabs(ph.jerk) <= l.max_jerk * (1 + 1e-12))) return "|jerk| of phase " + std::to_string(k) + " above max_jerk";
+    // The rounding carried from earlier phases, as in the reference checker (and the
+    // solver's own limit tolerances after a brake from far outside).
+    // An acceleration error (kTravelRelative of the change) also moves the velocity
+    // for as long as it is carried: bounded here by the whole elapsed time.
+    const double elapsed = prof.phase_start_time(k + 1);
+    const double tvk = tv + tolerance::kTravelRelative * (v_so_far + (a_so_far + std::fabs(ph.jerk) * ph.duration) * elapsed);
+    const double tak = ta + tolerance::kTravelRelative * a_so_far;
+    v_so_far += std::fabs(e.velocity - s.velocity) + 0.5 * (std::fabs(s.acceleration) + std::fabs(e.acceleration)) * ph.duration;
+    a_so_far += std::fabs(ph.jerk) * ph.duration;
+    if (k < prof.brake_phase_count()) continue;
+    double probes[6] = {0, 0.25 * ph.duration, 0.5 * ph.duration, 0.75 * ph.duration, ph.duration, 0};
+    int m = 5;
+    if (ph.jerk != 0 && -s.acceleration / ph.jerk > 0 && -s.acceleration / ph.jerk < ph.duration) {
+      probes[m++] = -s.acceleration / ph.jerk;
+    }
+    for (int q = 0; q < m; ++q) {
+      const Sample x = integrate_sample(s, probes[q], ph.jerk);
+      if (x.velocity > l.max_velocity + tvk || x.velocity < l.min_velocity - tvk ||
+          x.acceleration > l.max_acceleration + tak || x.acceleration < l.min_acceleration - tak) {
+        return "phase " + std::to_string(k) + " at +" + number(probes[q]) + " s: velocity " + number(x.velocity) +
+               ", acceleration " + number(x.acceleration) + " outside the limits";
+      }
+    }
+  }
+  const State& e = prof.end_state();
+  const double pscale = std::fmax(std::fabs(p.current.position), std::fabs(p.target.position));
+  // The travel terms with a factor 4: the solver bounds the travel of the brake and of
+  // the candidate after it separately (a brake that overshoots 5e6 and comes back).
+  const double tp = tolerance::scaled(tolerance::kPosition, pscale) + 4 * tolerance::kTravelRelative * path;
+  const double tvv = tolerance::scaled(tolerance::kVelocity, vs) + 4 * tolerance::kTravelRelative * vtravel;
+  const double taa = tolerance::scaled(tolerance::kAcceleration, as);
+  if (check_position && std::fabs(e.position - p.target.position) > tp) {
+    return "end position " + number(e.position) + ", target " + number(p.target.position) + " (tolerance " + number(tp) + ")";
+  }
+  if (std::fabs(e.velocity - p.target.velocity) > tvv) {
+    return "end velocity " + number(e.velocity) + ", target " + number(p.target.velocity) + " (tolerance " + number(tvv) + ")";
+  }
+  if (std::fabs(e.acceleration - p.target.acceleration) > taa) {
+    return "end acceleration " + number(e.acceleration) + ", target " + number(p.target.acceleration);
+  }
+  return {};
+}
+
+/// The profile is valid for the problem: within the supported range by the reference
+/// checker (long-double re-integration, 16 samples per phase), beyond it as a user
+/// sees it (own_arithmetic_problem). Finite everywhere in both cases.
+inline std::string profile_problem(const Profile& prof, const AxisProblem& p, bool check_position = true) {
+  const std::string f = profile_finite(prof);
+  if (!f.empty()) return f;
+  if (!in_supported_range(p, prof.duration(), check_position)) {
+    const std::string e = own_arithmetic_problem(prof, p, check_position);
+    return e.empty() ? e : "(beyond the supported range) " + e;
+  }
+  const ::testing::AssertionResult ok = testing::ProfileIsValid(prof, p, testing::CheckOptions{16, true, check_position});
+  return ok ? std::string() : std::string(ok.message());
+}
+
+/// DurationSet invariant (profile/duration_set.hpp) and t_min equal to the optimum.
+inline std::string duration_set_problem(const DurationSet& ds, double t_opt) {
+  if (!std::isfinite(ds.t_min) || ds.t_min < 0) return "t_min = " + number(ds.t_min);
+  if (!close(ds.t_min, t_opt)) return "t_min = " + number(ds.t_min) + " but the optimal profile lasts " + number(t_opt);
+  if (ds.n_blocked < 0 || ds.n_blocked > DurationSet::kMaxBlocked) return "n_blocked = " + std::to_string(ds.n_blocked);
+  double prev = ds.t_min;
+  for (int i = 0; i < ds.n_blocked; ++i) {
+    const Interval& iv = ds.blocked[i];
+    if (!(iv.lo >= prev) || !(iv.hi > iv.lo) || std::isnan(iv.lo) || std::isnan(iv.hi) ||
+        (!std::isfinite(iv.hi) && i + 1 < ds.n_blocked)) {
+      return "blocked interval " + std::to_string(i) + " (" + number(iv.lo) + ", " + number(iv.hi) +
+             ") breaks the order after " + number(prev);
+    }
+    prev = iv.hi;
+  }
+  return {};
+}
+
+/// Distance from T to the nearest edge of the set (t_min and every interval end).
+inline double distance_to_edge(const DurationSet& ds, double T) noexcept {
+  double d = std::fabs(T - ds.t_min);
+  for (int i = 0; i < ds.n_blocked; ++i) {
+    d = std::fmin(d, std::fabs(T - ds.blocked[i].lo));
+    if (std::isfinite(ds.blocked[i].hi)) d = std::fmin(d, std::fabs(T - ds.blocked[i].hi));
+  }
+  return d;
+}
+
+/// Within this distance of an edge, contains(T) and step 2 may disagree by rounding
+/// (the synchronisation layer treats T within 1e-9 relative of an optimum as it).
+inline double edge_band(double T) noexcept { return 1e-9 * (T > 1 ? T : 1); }
+
+}  // namespace softmotion::fuzz

@@ -1,0 +1,119 @@
+// softmotion fuzzing — step 1: the time-optimal profile of one axis from any state
+// and limits (solve_min_time), and the velocity interface (solve_velocity,
+// critical_length).
+//
+// Checked on every input:
+//  * an invalid input gets exactly validate()'s code, with a message naming the field;
+//  * a valid one gets Finished, ErrorPositionUnreachable on a forward-only axis, or
+//    ErrorOutOfRange only beyond the supported range (ALGORITHM.md §8);
+//  * a profile is finite and valid (limits at dense samples and at the velocity
+//    extrema, end state within core/tolerance.hpp; beyond the supported range as
+//    at_time evaluates it, fuzz_check.hpp), the same with and without the
+//    duration set, and the duration set is well-formed with t_min = the optimum;
+//  * the velocity interface has at most 3 phases after the brake, and the critical
+//    length is the displacement of its profile.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_check.hpp"
+#include "fuzz_input.hpp"
+
+namespace softmotion::fuzz {
+namespace {
+
+void position_interface(const AxisProblem& p) {
+  const std::string in = "solve_min_time\n" + row(p);
+  const Validation v = validate(p);
+  Profile with_set, alone;
+  DurationSet ds;
+  const Result r = solve_min_time(p, with_set, &ds);
+  const Result r0 = solve_min_time(p, alone);
+  if (!v.ok()) {
+    if (r != v.code || r0 != v.code) {
+      finding(std::string("validate() says ") + to_string(v.code) + ", solve_min_time " + to_string(r) + " / " +
+                  to_string(r0),
+              in);
+    }
+    const std::string m = message_problem(v);
+    if (!m.empty()) finding(m, in);
+    return;
+  }
+  if (r != r0) finding(std::string("with the duration set ") + to_string(r) + ", without " + to_string(r0), in);
+  if (r == Result::ErrorPositionUnreachable) {
+    if (p.limits.min_velocity != 0) finding("error_position_unreachable on an axis that may move backwards", in);
+    return;
+  }
+  if (r == Result::ErrorOutOfRange && out_of_range_allowed(p)) return;
+  if (r != Result::Finished) finding(std::string("valid input answered with ") + to_string(r), in);
+  std::string e = profile_problem(with_set, p);
+  if (!e.empty()) finding("profile (with duration set): " + e, in);
+  e = profile_problem(alone, p);
+  if (!e.empty()) finding("profile: " + e, in);
+  if (!close(alone.duration(), with_set.duration())) {
+    finding("optimum " + number(alone.duration()) + " without the duration set, " + number(with_set.duration()) +
+                " with it",
+            in);
+  }
+  e = duration_set_problem(ds, with_set.duration());
+  if (!e.empty()) finding("duration set: " + e, in);
+}
+
+void velocity_interface(const AxisProblem& p0) {
+  AxisProblem p = p0;
+  p.target.position = p.current.position;  // free: validation sees a trivially valid one
+  const std::string in = "solve_velocity\n" + row(p);
+  const Validation v = validate(p);
+  Profile prof;
+  DurationSet ds;
+  const Result r = solve_velocity(p.current, p.target.velocity, p.target.acceleration, p.limits, prof, &ds);
+  double L = 0;
+  const Result rl = critical_length(p.current, p.target.velocity, p.target.acceleration, p.limits, L);
+  if (!v.ok()) {
+    if (r != v.code || rl != v.code) {
+      finding(std::string("validate() says ") + to_string(v.code) + ", solve_velocity " + to_string(r) +
+                  ", critical_length " + to_string(rl),
+              in);
+    }
+    const std::string m = message_problem(v);
+    if (!m.empty()) finding(m, in);
+    return;
+  }
+  if (r != Result::Finished || rl != Result::Finished) {
+    finding(std::string("valid input: solve_velocity ") + to_string(r) + ", critical_length " + to_string(rl), in);
+  }
+  std::string e = profile_problem(prof, p, false);
+  if (!e.empty()) finding("profile: " + e, in);
+  if (prof.phase_count() - prof.brake_phase_count() > 3) {
+    finding(std::to_string(prof.phase_count() - prof.brake_phase_count()) + " phases after the brake (at most 3)", in);
+  }
+  e = duration_set_problem(ds, prof.duration());
+  if (!e.empty()) finding("duration set: " + e, in);
+  // The critical length is the displacement of the velocity-interface motion.
+  const double moved = testing::integrate_independently(prof).position - p.current.position;
+  // The displacement is a difference of everything travelled (rounding kTravelRelative
+  // of the path, and of the velocity change times the duration: reference.cpp).
+  const Travel tr = travel(prof);
+  const double tol = tolerance::scaled(tolerance::kPosition, std::fabs(p.current.position) + std::fabs(L)) +
+                     tolerance::kTravelRelative * (tr.path + tr.velocity * prof.duration());
+  if (!std::isfinite(L) || std::fabs(moved - L) > tol) {
+    finding("critical_length = " + number(L) + " but the profile moves " + number(moved), in);
+  }
+}
+
+}  // namespace
+}  // namespace softmotion::fuzz
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace softmotion::fuzz;
+  Bytes b(data, size);
+  const Header h = read_header(b);
+  const std::uint8_t mode = h.mode;
+  const Options& o = h.options;
+  const softmotion::AxisProblem p = axis_problem(b, o);
+  if ((mode & 2) != 0) {
+    velocity_interface(p);
+  } else {
+    position_interface(p);
+  }
+  return 0;
+}

@@ -1,0 +1,325 @@
+// softmotion fuzzing — multi-axis synchronisation: calculate(Input<N>, Trajectory<N>,
+// Validation*) for 2–7 axes (fixed N = 3, 6, 7 and Dynamic), Time / TimeIfNecessary /
+// Phase / None, position and velocity interfaces (global or per axis), minimum
+// durations, discrete durations, norm limits, collinear and independent axes, and
+// (exotic inputs) invalid enum values and mismatched vector sizes.
+//
+// Checked on every input:
+//  * an invalid input gets validate()'s code and report (field and axis), and the
+//    message names them;
+//  * a valid one gets Finished or a code its data explain: ErrorPositionUnreachable
+//    or ErrorNoCommonDuration only with a forward-only axis, ErrorDurationInfeasible
+//    only with None, a minimum duration and a forward-only axis, a -1xx code only when
+//    norm limits make the straight line's (or an axis's) own target invalid;
+//  * a trajectory passes the property tests' checker (tests/support/sync_check.hpp:
+//    every axis valid, synchronised axes lasting T*, T* equal to an independent scan
+//    of the duration sets, or the smallest common multiple of the control period);
+//    a phase-synchronised one stays on the line and lasts the line's next feasible
+//    duration; norm limits hold at dense samples after the brake.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_check.hpp"
+#include "fuzz_input.hpp"
+#include "softmotion/sync/synchronizer.hpp"
+#include "support/random_inputs.hpp"
+#include "support/sync_check.hpp"
+
+namespace softmotion::fuzz {
+namespace {
+
+template <int N>
+std::string dump(const Input<N>& in) {
+  std::string s = "axes " + std::to_string(in.axes()) + (N == Dynamic ? " (Dynamic)" : " (fixed N)") +
+                  ", synchronization " + std::to_string(static_cast<int>(in.synchronization)) +
+                  ", control_interface " + std::to_string(static_cast<int>(in.control_interface)) +
+                  ", minimum_duration " + number(in.minimum_duration) + ", duration_discretization " +
+                  std::to_string(static_cast<int>(in.duration_discretization)) + ", control_period " +
+                  number(in.control_period);
+  if (in.norm_limits) {
+    s += ", norm_limits {" + number(in.norm_limits->max_velocity) + ", " + number(in.norm_limits->max_acceleration) +
+         ", " + number(in.norm_limits->max_jerk) + "}";
+  }
+  const Vector<N>* v[9] = {&in.current_position, &in.current_velocity, &in.current_acceleration,
+                           &in.target_position,  &in.target_velocity,  &in.target_acceleration,
+                           &in.max_velocity,     &in.max_acceleration, &in.max_jerk};
+  const char* names[9] = {"current_position", "current_velocity", "current_acceleration", "target_position",
+                          "target_velocity",  "target_acceleration", "max_velocity", "max_acceleration",
+                          "max_jerk"};
+  auto vec = [](const Vector<N>& x) {
+    std::string r = "[";
+    for (int i = 0; i < x.size(); ++i) r += (i ? ", " : "") + number(x[i]);
+    return r + "]";
+  };
+  for (int k = 0; k < 9; ++k) s += std::string("\n  ") + names[k] + " " + vec(*v[k]);
+  if (in.min_velocity) s += "\n  min_velocity " + vec(*in.min_velocity);
+  if (in.min_acceleration) s += "\n  min_acceleration " + vec(*in.min_acceleration);
+  if (in.per_axis_control_interface) {
+    s += "\n  per_axis_control_interface [";
+    for (std::size_t i = 0; i < in.per_axis_control_interface->size(); ++i) {
+      s += (i ? ", " : "") + std::to_string(static_cast<int>((*in.per_axis_control_interface)[i]));
+    }
+    s += "]";
+  }
+  // Each valid-sized axis also as a one-axis regression row.
+  if (validate(in).code != Result::ErrorSizeMismatch) {
+    for (int i = 0; i < in.axes(); ++i) s += "\n  axis " + std::to_string(i) + ": " + testing::csv_row(detail::axis_problem(in, i));
+  }
+  return s;
+}
+
+/// Independent axes, or collinear data: one 1-D problem s along a unit direction u
+/// (some components exactly zero), x_i = x_i(0) + u_i s, with per-axis limits either
+/// independent or exactly |u_i| times the line's (so that every axis binds at once).
+template <int N>
+Input<N> decode(Bytes& b, const Options& o, int n) {
+  Input<N> in = make_input<N>(n);
+  in.min_velocity = Vector<N>::Zero(n);
+  in.min_acceleration = Vector<N>::Zero(n);
+  const bool collinear = b.below(3) == 0;
+  if (!collinear) {
+    for (int i = 0; i < n; ++i) testing::set_axis(in, i, axis_problem(b, o));
+  } else {
+    const AxisProblem s = axis_problem(b, o);
+    Vector<N> u = Vector<N>::Zero(n);
+    for (int i = 0; i < n; ++i) u[i] = b.below(5) == 0 ? 0.0 : 2 * b.unit() - 1;
+    if (!(u.norm() > 1e-3)) u[0] = 1;
+    u /= u.norm();
+    const bool binding = b.flag();
+    const double base = position(b, o, 1.0);
+    for (int i = 0; i < n; ++i) {
+      AxisProblem p;
+      p.limits = binding ? s.limits : limits(b, o, unit_scale(b));
+      const double ui = u[i];
+      if (binding && ui != 0) {
+        const double k = std::fabs(ui);
+        const AxisLimits& l = s.limits;
+        p.limits = ui > 0 ? AxisLimits{l.max_velocity * k, l.min_velocity * k, l.max_acceleration * k,
+                                       l.min_acceleration * k, l.max_jerk * k}
+                          : AxisLimits{-l.min_velocity * k, -l.max_velocity * k, -l.min_acceleration * k,
+                                       -l.max_acceleration * k, l.max_jerk * k};
+      }
+      p.current = State{base + i, ui * s.current.velocity, ui * s.current.acceleration};
+      p.target = State{base + i + ui * (s.target.position - s.current.position), ui * s.target.velocity,
+                       ui * s.target.acceleration};
+      testing::set_axis(in, i, p);
+    }
+  }
+  // Options, each sometimes invalid when exotic.
+  const int sync = b.below(9);
+  in.synchronization = sync < 8 ? static_cast<Synchronization>(sync % 4)
+                                : static_cast<Synchronization>(o.exotic ? (b.flag() ? 4 : -1) : 0);
+  switch (b.below(8)) {
+    case 0: in.control_interface = ControlInterface::Velocity; break;
+    case 1:
+    case 2: {
+      in.per_axis_control_interface = AxisArray<ControlInterface, N>{};
+      detail::resize_axes<ControlInterface, N>(*in.per_axis_control_interface, n);
+      for (int i = 0; i < n; ++i) {
+        (*in.per_axis_control_interface)[static_cast<std::size_t>(i)] =
+            b.below(3) == 0 ? ControlInterface::Velocity : ControlInterface::Position;
+      }
+      if (o.exotic && b.below(4) == 0) (*in.per_axis_control_interface)[0] = static_cast<ControlInterface>(2);
+      break;
+    }
+    case 3:
+      if (o.exotic) in.control_interface = static_cast<ControlInterface>(b.flag() ? 2 : -1);
+      break;
+    default: break;
+  }
+  switch (b.below(10)) {
+    case 0: in.minimum_duration = decade(b, -3, 2); break;
+    case 1: in.minimum_duration = decade(b, 2, 4); break;
+    case 2: in.minimum_duration = 7200 + 3600 * b.unit(); break;
+    case 3: in.minimum_duration = b.flag() ? tolerance::kMaxDuration : ulps(tolerance::kMaxDuration, 1); break;
+    case 4:
+      if (o.exotic) in.minimum_duration = exotic_value(b, 1.0);
+      break;
+    default: break;
+  }
+  switch (b.below(6)) {
+    case 0:
+    case 1: {
+      in.duration_discretization = DurationDiscretization::Discrete;
+      const double periods[8] = {0.001, 0.01, 1e-4, 0.004, 0.1, 1.0, 1e-6, 0.0};
+      in.control_period = periods[b.below(8)];
+      if (o.exotic && b.below(3) == 0) in.control_period = exotic_value(b, 0.001);
+      break;
+    }
+    case 2:
+      if (o.exotic) in.duration_discretization = static_cast<DurationDiscretization>(b.flag() ? 2 : -1);
+      break;
+    default: break;
+  }
+  if (b.below(5) == 0) {
+    NormLimits nl;
+    nl.max_velocity = limit_value(b, o, in.max_velocity.minCoeff(), 1e-3, 1e6);
+    nl.max_acceleration = limit_value(b, o, in.max_acceleration.minCoeff(), 1e-3, 1e6);
+    nl.max_jerk = limit_value(b, o, in.max_jerk.minCoeff(), 1e-3, 1e9);
+    in.norm_limits = nl;
+  }
+  if constexpr (N == Dynamic) {
+    if (o.exotic && b.below(8) == 0) {
+      // A vector of the wrong length (Dynamic only).
+      Vector<N>* v[9] = {&in.current_position, &in.current_velocity, &in.current_acceleration,
+                         &in.target_position,  &in.target_velocity,  &in.target_acceleration,
+                         &in.max_velocity,     &in.max_acceleration, &in.max_jerk};
+      const int which = b.below(11);
+      const int size = b.flag() ? n - 1 : n + 1;
+      if (which < 9) {
+        v[which]->conservativeResize(size);
+      } else if (which == 9) {
+        in.min_velocity->conservativeResize(size);
+      } else {
+        in.min_acceleration->conservativeResize(size);
+      }
+      if (which < 9 && size > n) (*v[which])[n] = 0;
+    }
+  }
+  return in;
+}
+
+template <int N>
+bool has_forward_only(const Input<N>& in) {
+  for (int i = 0; i < in.axes(); ++i) {
+    if ((in.min_velocity ? (*in.min_velocity)[i] : -in.max_velocity[i]) == 0) return true;
+  }
+  return false;
+}
+
+/// A -1xx code for input that validate() accepted: only norm limits that make the
+/// line's own target (or, per axis, norm/sqrt(n)) invalid explain it.
+template <int N>
+bool norm_limits_explain(const Input<N>& in) {
+  if (!in.norm_limits) return false;
+  detail::LineProblem<N> lp;
+  if (in.synchronization == Synchronization::Phase && detail::make_line<N>(in, lp) && !validate(lp.line).ok()) {
+    return true;
+  }
+  for (int i = 0; i < in.axes(); ++i) {
+    AxisProblem ap = detail::axis_problem(in, i);
+    detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
+    if (!validate(ap).ok()) return true;
+  }
+  return false;
+}
+
+template <int N>
+void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& what) {
+  const ::testing::AssertionResult valid = testing::all_axes_valid(in, t, 16);
+  if (!valid) finding(std::string("phase: ") + valid.message(), what);
+  const double T = t.duration();
+  for (int i = 0; i < in.axes(); ++i) {
+    if (!close(t.profile(i).duration(), T)) finding("phase: axis " + std::to_string(i) + " does not last T", what);
+  }
+  const DurationSet& line = t.duration_set(0);
+  if (in.duration_discretization == DurationDiscretization::Continuous) {
+    const double expected = line.next_feasible(std::fmax(line.t_min, in.minimum_duration));
+    if (!close(T, expected)) finding("phase: T = " + number(T) + ", the line's next feasible is " + number(expected), what);
+  } else if (!(T >= in.minimum_duration * (1 - 1e-12))) {
+    finding("phase: T below minimum_duration", what);
+  }
+  detail::LineProblem<N> lp;
+  if (!detail::make_line<N>(in, lp)) finding("phase synchronised but make_line refuses the data", what);
+  const int n = in.axes();
+  Vector<N> p = Vector<N>::Zero(n), v = p, a = p, j = p;
+  const double scale = 1 + in.current_position.norm() + (in.target_position - in.current_position).norm() +
+                       (in.current_velocity.norm() + in.target_velocity.norm()) * T;
+  for (int k = 0; k <= 256; ++k) {
+    t.at_time(T * k / 256.0, p, v, a, j);
+    const Vector<N> d = p - in.current_position;
+    if ((d - d.dot(lp.u) * lp.u).norm() > 1e-9 * scale) finding("phase: off the line at t = " + number(T * k / 256.0), what);
+  }
+}
+
+template <int N>
+void check_norms(const Input<N>& in, const Trajectory<N>& t, const std::string& what) {
+  const NormLimits& nl = *in.norm_limits;
+  double after_brake = 0;
+  for (int i = 0; i < in.axes(); ++i) after_brake = std::fmax(after_brake, t.profile(i).brake_duration());
+  const int n = in.axes();
+  Vector<N> p = Vector<N>::Zero(n), v = p, a = p, j = p;
+  const double T = t.duration();
+  for (int k = 0; k <= 512; ++k) {
+    const double tk = after_brake + (T - after_brake) * k / 512.0;
+    t.at_time(tk, p, v, a, j);
+    const double tol = 1e-9;
+    if (v.norm() > nl.max_velocity * (1 + tol) + tolerance::kLimit || a.norm() > nl.max_acceleration * (1 + tol) + tolerance::kLimit ||
+        j.norm() > nl.max_jerk * (1 + tol)) {
+      finding("norm limits exceeded at t = " + number(tk) + ": |v| " + number(v.norm()) + ", |a| " + number(a.norm()) +
+                  ", |j| " + number(j.norm()),
+              what);
+    }
+  }
+}
+
+template <int N>
+void run(Bytes& b, const Options& o, int n) {
+  const Input<N> in = decode<N>(b, o, n);
+  const std::string what = dump(in);
+  const Validation v = validate(in);
+  Trajectory<N> t = make_trajectory<N>(n);
+  Validation details;
+  const Result r = calculate(in, t, &details);
+  if (!v.ok()) {
+    check_rejection(v, r, details, "calculate", what);
+    return;
+  }
+  if (r != Result::Finished) {
+    bool explained = false;
+    switch (r) {
+      case Result::ErrorPositionUnreachable:
+      case Result::ErrorNoCommonDuration: explained = has_forward_only(in); break;
+      case Result::ErrorDurationInfeasible:
+        explained = in.synchronization == Synchronization::None && in.minimum_duration > 0 && has_forward_only(in);
+        break;
+      default: explained = is_input_error(r) && norm_limits_explain(in); break;
+    }
+    if (!explained) finding(std::string("valid input answered with ") + to_string(r) + " (" + describe(details) + ")", what);
+    if (details.code != r) finding("details carry another code than the result", what);
+    if (r != Result::ErrorNoCommonDuration) return;
+    // The straight line's set is not stored when it has no duration at all.
+    bool all_position = true;
+    for (int i = 0; i < in.axes(); ++i) all_position = all_position && in.interface_of(i) == ControlInterface::Position;
+    detail::LineProblem<N> lp;
+    if (in.synchronization == Synchronization::Phase && all_position && detail::make_line<N>(in, lp)) return;
+  }
+  if (r == Result::Finished) {
+    if (!std::isfinite(t.duration()) || t.duration() < 0) finding("duration " + number(t.duration()), what);
+    if (t.synchronization() == Synchronization::Phase) {
+      if (in.synchronization != Synchronization::Phase) finding("phase applied but not requested", what);
+      check_phase(in, t, what);
+      if (in.norm_limits) check_norms(in, t, what);
+      return;
+    }
+    if (t.synchronization() != (in.synchronization == Synchronization::Phase ? Synchronization::Time : in.synchronization)) {
+      finding("synchronization() reports " + std::to_string(static_cast<int>(t.synchronization())), what);
+    }
+  }
+  const testing::SyncVerdict verdict = testing::check_sync_case(in, t, r, details, 16);
+  if (verdict.kind == testing::SyncVerdict::Failure) finding(verdict.why, what);
+  if (r == Result::Finished && in.norm_limits && t.norm_limits_per_axis()) check_norms(in, t, what);
+}
+
+}  // namespace
+}  // namespace softmotion::fuzz
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace softmotion::fuzz;
+  Bytes b(data, size);
+  const Header h = read_header(b);
+  const std::uint8_t mode = h.mode;
+  const Options& o = h.options;
+  const int n = 2 + (mode >> 1) % 6;  // 2 .. 7 axes
+  const bool fixed = (mode & 0x80) != 0;
+  if (fixed && n == 3) {
+    run<3>(b, o, n);
+  } else if (fixed && n == 6) {
+    run<6>(b, o, n);
+  } else if (fixed && n == 7) {
+    run<7>(b, o, n);
+  } else {
+    run<softmotion::Dynamic>(b, o, n);
+  }
+  return 0;
+}

@@ -1,0 +1,96 @@
+// softmotion — regression cases found by the fuzzers (tests/fuzz, docs/reliability.md)
+// that tests/regression/solver_cases.csv cannot hold: one-axis problems beyond the
+// supported range, whose contract is "a valid profile or a clear code" (the answer
+// may legitimately differ between compilers), and the multi-axis, path and CLI
+// findings. Each case names the harness and what went wrong before the fix.
+//
+// Every case is checked with the fuzzers' own criteria (tests/fuzz/fuzz_check.hpp):
+// the reference checker inside the supported range, validity as at_time evaluates
+// it beyond it, and ErrorOutOfRange only where the motion really is beyond it.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "fuzz/fuzz_check.hpp"
+#include "softmotion/softmotion.hpp"
+
+namespace softmotion {
+namespace {
+
+struct AxisCase {
+  const char* name;
+  const char* finding;  ///< what the fuzzer found, before the fix
+  AxisProblem problem;
+};
+
+AxisProblem row(double p0, double v0, double a0, double pf, double vf, double af, double v_max, double v_min,
+                double a_max, double a_min, double j_max) {
+  return AxisProblem{{p0, v0, a0}, {pf, vf, af}, {v_max, v_min, a_max, a_min, j_max}};
+}
+
+const AxisCase kBeyondRange[] = {
+    {"BrakeStateMismatch",
+     "fuzz_step1: the brake's end state differed from the profile's integration of the same phases (an unsnapped "
+     "acceleration residue, merged phases); after a 1.2e6-s cruise the profile ended 5e-6 off its target",
+     row(0, -195.14676837714819, -9138.5200255147774, 3.2855603235542801, 0, 0, 9.827584443013361,
+         -916.64970447824271, 9138.5200255147811, -9138.5200255147811, 207.80802642996349)},
+    {"FarBrakeBlendDrift",
+     "fuzz_step1: a brake overshooting 8e10 left no closed form within 1e-8; the blend's noise jerks (1e-17) "
+     "drifted over a 1.3e10-s cruise and ended 3e3 off, as finished",
+     row(0, 0, 200.61530555441038, -5.8930002759646264e-05, 0, 0, 6.3744156017829949, -6.3744156017829949,
+         53.376709415328058, -1.0000000000000004, 0.049779138846110654)},
+    {"MotionBeyondRange",
+     "fuzz_step1: stopping from -9.4e5 at 0.25 travels 1.8e12; the blend ended 406 off, as finished",
+     row(-0.078026259426228595, -938992.08468538302, -0.089166425972412422, -0.84569854180483994,
+         -1.0000000000000001e-15, -0.051455829747989568, 1.0068041365642, -963983.45730335242, 0.25029004694830398,
+         -0.25029004694830387, 0.25073013289501128)},
+    {"SafetyNetWithoutDuration",
+     "fuzz_step1: a motion of 1e8 s; the safety net found no duration and answered error_no_solution",
+     row(0.069376856546471119, -127653.67291394902, 2559.9858945858809, 0.06937685654647012, 0,
+         1.0000000000000001e-15, 205947.25522305319, -205947.25522305327, 0.0010053901599627597,
+         -0.0010053901599627597, 9.8224063959847427)},
+    {"BrakeOverflow",
+     "fuzz_step1 (UBSan): the brake from a0 = 5.8e6 never entered the limits (its end acceleration carried 6e-10 "
+     "of rounding) and its phases overran Brake::t[4]",
+     row(0, 16866.491210037198, 5808182.3680110453, -0.11921355184523201, 23038.95657279978, 0, 23038.95657279978, -1,
+         9.3561981844418458, -9.3561981844418458, 1000000000)},
+};
+
+class BeyondRangeTest : public ::testing::TestWithParam<AxisCase> {};
+
+TEST_P(BeyondRangeTest, ValidProfileOrOutOfRange) {
+  const AxisCase& c = GetParam();
+  SCOPED_TRACE(c.finding);
+  const AxisProblem& p = c.problem;
+  ASSERT_TRUE(validate(p).ok()) << describe(validate(p));
+  Profile prof;
+  DurationSet ds;
+  const Result r = solve_min_time(p, prof, &ds);
+  if (r == Result::ErrorOutOfRange) {
+    EXPECT_TRUE(fuzz::out_of_range_allowed(p)) << "refused although a motion within 1e4 s exists";
+    return;
+  }
+  ASSERT_EQ(r, Result::Finished) << to_string(r);
+  EXPECT_EQ(fuzz::profile_problem(prof, p), "");
+  EXPECT_EQ(fuzz::duration_set_problem(ds, prof.duration()), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(OneAxis, BeyondRangeTest, ::testing::ValuesIn(kBeyondRange),
+                         [](const ::testing::TestParamInfo<AxisCase>& c) { return std::string(c.param.name); });
+
+TEST(FuzzRegression, DurationSetKeepsItsOrderWhenTMinIsTheProfileDuration) {
+  // fuzz_step1: t_min, set to the returned profile's duration, ended 2 ulps above the
+  // start of a blocked interval beginning at the optimum.
+  const AxisProblem p = row(-0.030297506116291138, 11169.207866731034, 332.77115265013157, 184424787.96764755,
+                            11519.186684871944, 0.66419470511940182, 23038.95657279978, -0.58320305589328114, 1, -1,
+                            4.9569700697279719);
+  Profile prof;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, prof, &ds), Result::Finished);
+  EXPECT_EQ(fuzz::duration_set_problem(ds, prof.duration()), "");
+  EXPECT_EQ(fuzz::profile_problem(prof, p), "");
+}
+
+}  // namespace
+}  // namespace softmotion
