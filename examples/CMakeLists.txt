@@ -14,6 +14,7 @@ softmotion_add_example(02_multi_axis_sync)
 softmotion_add_example(03_phase_sync)
 softmotion_add_example(04_joystick)
 softmotion_add_example(05_three_point_path)
+softmotion_add_example(06_pose_move)
 
 # The simulated PA10 arm (MuJoCo, Debian libmujoco-dev): backend, controller, their tests,
 # and the demos driving the arm with softmotion (pa10_three_point_path, pa10_joystick,

@@ -12,7 +12,8 @@ add_executable(softmotion_cli
   main.cpp           # arguments, dispatch, usage text
   commands.cpp       # calculate(), solve, bench
   problem_json.cpp   # JSON line -> CliProblem
-  answer_json.cpp)   # CliAnswer -> JSON line
+  answer_json.cpp    # CliAnswer -> JSON line
+  pose_json.cpp)     # pose problems: JSON -> PoseInput, plan_pose / plan_pose_path, answer
 set_target_properties(softmotion_cli PROPERTIES OUTPUT_NAME softmotion)
 target_link_libraries(softmotion_cli PRIVATE
   softmotion::softmotion nlohmann_json::nlohmann_json softmotion_warnings softmotion_sanitizers)

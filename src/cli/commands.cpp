@@ -13,6 +13,7 @@
 #include "softmotion/solver/solver.hpp"
 #include "softmotion/path/path_planner.hpp"
 #include "softmotion/sync/synchronizer.hpp"
+#include "pose_json.hpp"
 
 namespace softmotion::cli {
 
@@ -144,6 +145,7 @@ void calculate(const CliProblem& p, CliAnswer& answer) {
 int run_solve(std::istream& in, std::ostream& out, const OutputOptions& options) {
   bool any_failed = false;
   CliAnswer answer;
+  CliPoseAnswer pose_answer;
   std::string line;
   while (std::getline(in, line)) {
     if (is_blank(line)) continue;
@@ -154,6 +156,24 @@ int run_solve(std::istream& in, std::ostream& out, const OutputOptions& options)
       if (!parsed.ok) {
         write_error(out, id, parsed.error);
         any_failed = true;
+        continue;
+      }
+      if (parsed.is_pose) {
+        calculate_pose(parsed.pose, pose_answer);
+        std::size_t count = 0;
+        if (!pose_answer.ok) {
+          write_error(out, id, CliError{pose_answer.result, pose_answer.message});
+          any_failed = true;
+        } else if (options.sample_period > 0.0 && !sample_count(pose_answer.duration(), options.sample_period, count)) {
+          write_error(out, id,
+                      CliError{to_string(Result::ErrorInvalidControlPeriod),
+                               "--sample " + number(options.sample_period) + " would give more than " +
+                                   std::to_string(kMaxSamples) + " samples over the duration " +
+                                   number(pose_answer.duration()) + " s: use a larger sampling period"});
+          any_failed = true;
+        } else {
+          write_pose_answer(out, id, pose_answer, options);
+        }
         continue;
       }
       calculate(parsed.problem, answer);
@@ -212,6 +232,7 @@ constexpr std::uint64_t kMaxTimings = 50000000;
 int run_bench(std::istream& in, std::ostream& out, int repeat) {
   // Parse everything first: the rounds time the calculation only.
   std::vector<CliProblem> cases;
+  std::vector<CliPoseProblem> pose_cases;  // timed after the N-axis cases (plan_pose / plan_pose_path)
   std::size_t lines = 0;
   std::size_t failed = 0;
   std::string line;
@@ -219,13 +240,16 @@ int run_bench(std::istream& in, std::ostream& out, int repeat) {
     if (is_blank(line)) continue;
     ++lines;
     ParsedLine parsed = parse_problem_line(line);
-    if (parsed.ok) {
+    if (parsed.ok && parsed.is_pose) {
+      pose_cases.push_back(std::move(parsed.pose));
+    } else if (parsed.ok) {
       cases.push_back(std::move(parsed.problem));
     } else {
       ++failed;
     }
   }
-  const std::size_t n = cases.size();
+  const std::size_t n_axes = cases.size();
+  const std::size_t n = n_axes + pose_cases.size();
   const auto rounds = static_cast<std::size_t>(repeat);
   if (static_cast<std::uint64_t>(n) * rounds > kMaxTimings) {
     // A command-line problem (too many rounds for this input), reported like the others.
@@ -246,9 +270,19 @@ int run_bench(std::istream& in, std::ostream& out, int repeat) {
     most_axes = std::max(most_axes, p.axis_count());
   }
   Trajectory<Dynamic> trajectory(static_cast<int>(most_axes));
+  CliPoseAnswer pose_answer;
   using Clock = std::chrono::steady_clock;
   for (std::size_t r = 0; r < rounds; ++r) {
     for (std::size_t c = 0; c < n; ++c) {
+      if (c >= n_axes) {
+        const Clock::time_point t0 = Clock::now();
+        calculate_pose(pose_cases[c - n_axes], pose_answer);
+        do_not_optimize(pose_answer.ok);
+        const Clock::time_point t1 = Clock::now();
+        ns[c * rounds + r] = std::chrono::duration<double, std::nano>(t1 - t0).count();
+        if (!pose_answer.ok) case_failed[c] = true;
+        continue;
+      }
       if (trajectory.axes() != inputs[c].axes()) trajectory.resize(inputs[c].axes());  // outside the timing
       const Clock::time_point t0 = Clock::now();
       const Result result = softmotion::calculate(inputs[c], trajectory);

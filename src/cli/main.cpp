@@ -55,6 +55,27 @@ solve
     id                  any JSON value, echoed back
   Unknown keys are ignored.
 
+  Pose problems (a line with "current_pose"; paper §IV-A):
+    current_pose        {"position":[x,y,z],"orientation":[w,x,y,z]}  required
+    target_pose         the same; required unless control_interface "velocity"
+    current_twist, current_twist_rate, target_twist, target_twist_rate
+                        {"linear":[…3],"angular":[…3]}, world frame, default 0
+    linear_limits       {"max_velocity":[…3],"max_acceleration":[…3],"max_jerk":[…3]}
+                        per world axis, and/or
+    linear_norm_limits  {"max_velocity":…,"max_acceleration":…,"max_jerk":…} on |v|,|a|,|j|
+    angular_limits      {"max_velocity":…,"max_acceleration":…,"max_jerk":…} on |ω|,|α|,|dα/dt|
+    control_interface   "position" (default) | "velocity" (reach the target twist)
+    synchronization     "time" (default, time-optimal) | "phase" (rest-to-rest moves:
+                        rotation and translation progress together)
+    minimum_duration, intermediate_poses (an array of poses: a path), stop_at_via,
+    corner_tolerance (in the 6-D chart: m and rad)
+  Quaternions must be unit within 1e-6. Answer: {"id":…,"result":"ok","duration":T,
+  "method":"fixed_axis"|"rotation_vector","rotation_angle":…,"rotation_axis":[…],
+  "limits_certified":…,"angular_bounds":{…}}; --sample adds "samples":{"t","position",
+  "orientation","linear_velocity","angular_velocity","linear_acceleration",
+  "angular_acceleration","linear_jerk","angular_jerk"}; --profiles adds the chart and
+  its six coordinate profiles.
+
   Answer: {"id":…,"result":"ok","duration":T,"independent_min_durations":[…]}
       (several axes: also "synchronization": the mode applied)
       or  {"id":…,"result":"error_…","message":"… names the field, e.g. max_jerk[0] …"}

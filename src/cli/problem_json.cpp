@@ -520,6 +520,11 @@ ParsedLine parse_problem_line(const std::string& line) {
   }
   // The id first, so that every later error still carries it.
   if (const auto id = dom.find("id"); id != dom.end()) out.id = *id;
+  if (is_pose_problem(dom)) {
+    out.is_pose = true;
+    out.ok = read_pose_problem(dom, overflows, out.pose, out.error);
+    return out;
+  }
   out.ok = read_problem(dom, overflows, out.problem, out.error);
   return out;
 }

@@ -73,10 +73,18 @@ inline constexpr const char* kErrorParse = "error_parse";
 inline constexpr const char* kErrorMissingField = "error_missing_field";
 inline constexpr const char* kErrorInvalidType = "error_invalid_type";
 
+}  // namespace softmotion::cli
+
+#include "pose_json.hpp"
+
+namespace softmotion::cli {
+
 /// One input line after parsing.
 struct ParsedLine {
   Json id;  ///< echoed back verbatim; null when absent or when the line is not JSON
   CliProblem problem;
+  bool is_pose = false;    ///< a pose problem ("current_pose"): `pose` holds it, not `problem`
+  CliPoseProblem pose;
   bool ok = false;
   CliError error;  ///< set when !ok
 };

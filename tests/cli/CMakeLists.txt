@@ -8,7 +8,8 @@ softmotion_add_test(softmotion_cli_test LABEL unit SOURCES
   errors_test.cpp    # every error kind, continuation, exit codes, arguments
   bench_test.cpp     # bench output, the shipped example file
   sync_test.cpp      # several axes: every synchronisation mode
-  path_test.cpp)     # paths through intermediate_positions
+  path_test.cpp      # paths through intermediate_positions
+  pose_test.cpp)     # pose problems: current_pose, target_pose, twists, angular limits
 target_link_libraries(softmotion_cli_test PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(softmotion_cli_test PRIVATE
   SOFTMOTION_CLI_EXE="$<TARGET_FILE:softmotion_cli>"

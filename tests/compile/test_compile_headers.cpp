@@ -11,6 +11,16 @@ int main() {
   if (softmotion::solve_min_time(p, profile) != softmotion::Result::Finished) return 1;
   const softmotion::Sample end = profile.at_time(profile.duration());
   if (end.position < 1 - 1e-9 || end.position > 1 + 1e-9) return 2;
-  std::printf("headers compile alone and without exceptions; duration %.6f s\n", profile.duration());
+  // The pose layer, also without exceptions: a point-to-point move and one online cycle.
+  softmotion::PoseInput pose;
+  pose.limits = softmotion::PoseLimits::paper();
+  pose.target_pose.orientation = softmotion::so3::exp(Eigen::Vector3d(0, 0, 2.0));
+  softmotion::PoseTrajectory move;
+  if (softmotion::plan_pose(pose, move) != softmotion::Result::Finished) return 3;
+  softmotion::PoseOnlineGenerator generator(0.01);
+  softmotion::PoseOutput output;
+  if (generator.update(pose, output) != softmotion::Result::Working) return 4;
+  std::printf("headers compile alone and without exceptions; durations %.6f s, %.6f s\n", profile.duration(),
+              move.duration());
   return 0;
 }

@@ -25,5 +25,15 @@ template Result plan_path<Dynamic>(const PathInput<Dynamic>&, PathTrajectory<Dyn
 template class PathTrajectory<3>;
 template class PathTrajectory<Dynamic>;
 template class OnlineGenerator<6>;
+// The pose layer is not templated; its entry points are odr-used here so that each
+// compiles in a translation unit of its own next to the N-axis instantiations.
+void (*const kPoseEntryPoints[])() = {
+    [] { PoseTrajectory t; (void)plan_pose(PoseInput{}, t); },
+    [] { (void)validate(PoseInput{}); },
+    [] { (void)validate(PosePathInput{}); },
+    [] { PosePathTrajectory t; (void)plan_pose_path(PosePathInput{}, t); },
+    [] { PoseOnlineGenerator g(0.01); PoseOutput o; (void)g.update(PoseInput{}, o); },
+    [] { (void)so3::angular_motion(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()); },
+};
 template class OnlineGenerator<Dynamic>;
 }  // namespace softmotion

@@ -43,7 +43,8 @@ if(nlohmann_json_FOUND)
   softmotion_add_fuzzer(fuzz_cli_json SOURCES
     ${PROJECT_SOURCE_DIR}/src/cli/problem_json.cpp
     ${PROJECT_SOURCE_DIR}/src/cli/commands.cpp
-    ${PROJECT_SOURCE_DIR}/src/cli/answer_json.cpp)
+    ${PROJECT_SOURCE_DIR}/src/cli/answer_json.cpp
+    ${PROJECT_SOURCE_DIR}/src/cli/pose_json.cpp)
   target_include_directories(fuzz_cli_json PRIVATE ${PROJECT_SOURCE_DIR}/src/cli)
   target_link_libraries(fuzz_cli_json PRIVATE nlohmann_json::nlohmann_json)
 else()

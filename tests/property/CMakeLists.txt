@@ -4,3 +4,4 @@ softmotion_add_test(test_velocity_properties LABEL property SOURCES test_velocit
 softmotion_add_test(test_sync_properties LABEL property SOURCES test_sync_properties.cpp)
 softmotion_add_test(test_online_properties LABEL property SOURCES test_online_properties.cpp)
 softmotion_add_test(test_path_properties LABEL property SOURCES test_path_properties.cpp)
+softmotion_add_test(test_pose_properties LABEL property SOURCES test_pose_properties.cpp)

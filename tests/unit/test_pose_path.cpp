@@ -1,0 +1,103 @@
+// softmotion — pose/pose_path.hpp: paths through via poses on the path layer, with
+// the orientation as a rotation vector relative to the first pose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "softmotion/softmotion.hpp"
+#include "support/pose_checks.hpp"
+
+namespace softmotion::testing {
+namespace {
+
+Eigen::Quaterniond axis_angle(double angle, const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+}
+
+PoseSampleMaxima sample(const PosePathTrajectory& t, int samples = 4000) {
+  PoseSampleMaxima m;
+  for (int k = 0; k <= samples; ++k) m.add(t.at_time(t.duration() * k / samples));
+  return m;
+}
+
+PosePathInput paper_path() {
+  // The paper's three-point path (§IV-C), with the tool turning on the way.
+  PosePathInput in;
+  in.limits = PoseLimits::paper();
+  const Eigen::Quaterniond q0 = axis_angle(0.4, Eigen::Vector3d(1, 0, 0));
+  in.poses.push_back(Pose{Eigen::Vector3d(0.4, 0, 0.3), q0});
+  in.poses.push_back(Pose{Eigen::Vector3d(0.55, 0.15, 0.3), q0 * axis_angle(0.5, Eigen::Vector3d(0, 0, 1))});
+  in.poses.push_back(Pose{Eigen::Vector3d(0.7, 0.3, 0.45), q0 * axis_angle(0.9, Eigen::Vector3d(0, 1, 1))});
+  return in;
+}
+
+TEST(PosePathTest, ThroughViaPosesWithinTheLimits) {
+  const PosePathInput in = paper_path();
+  PosePathTrajectory t;
+  ASSERT_EQ(plan_pose_path(in, t), Result::Finished);
+  EXPECT_TRUE(PoseNear(t.at_time(0).pose, in.poses.front(), 1e-15, 1e-15));
+  EXPECT_TRUE(PoseNear(t.at_time(t.duration()).pose, in.poses.back(), 1e-8, 1e-8));
+  const PoseState end = t.at_time(t.duration());
+  EXPECT_LT(end.twist.linear.norm() + end.twist.angular.norm(), 1e-9);
+  const PoseSampleMaxima m = sample(t);
+  EXPECT_TRUE(WithinLimits(m, in.limits));
+  EXPECT_TRUE(WithinBounds(m, t.angular_bounds()));
+  EXPECT_LT(m.norm_error, 1e-15);
+  ASSERT_EQ(t.coordinates().transitions().size(), 1u);
+  EXPECT_FALSE(t.coordinates().transitions()[0].stopped);  // the corner is cut
+  // Stopping at the via pose passes through it exactly, and takes longer.
+  PosePathInput stop = in;
+  stop.stop_at = {1};
+  PosePathTrajectory s;
+  ASSERT_EQ(plan_pose_path(stop, s), Result::Finished);
+  EXPECT_GT(s.duration(), t.duration());
+  const double at = s.coordinates().transitions()[0].start_time;
+  EXPECT_TRUE(PoseNear(s.at_time(at).pose, in.poses[1], 1e-8, 1e-8));
+  EXPECT_TRUE(WithinLimits(sample(s), in.limits));
+}
+
+TEST(PosePathTest, ViaOrientationsAreUnwrappedAlongThePath) {
+  // Four quarter turns about z: the rotation vector grows to 2π instead of jumping back.
+  PosePathInput in;
+  in.limits = PoseLimits::paper();
+  for (int k = 0; k <= 4; ++k) {
+    in.poses.push_back(Pose{Eigen::Vector3d(0.1 * k, 0, 0), axis_angle(k * 3.14159265358979323846 / 2, Eigen::Vector3d::UnitZ())});
+  }
+  in.stop_at = {1, 2, 3};
+  PosePathTrajectory t;
+  ASSERT_EQ(plan_pose_path(in, t), Result::Finished);
+  ASSERT_EQ(t.waypoints().size(), 5u);
+  for (int k = 0; k <= 4; ++k) EXPECT_NEAR(t.waypoints()[static_cast<std::size_t>(k)][5], k * 3.14159265358979323846 / 2, 1e-12);
+  for (int k = 1; k < 4; ++k) {
+    const double at = t.coordinates().transitions()[static_cast<std::size_t>(k - 1)].start_time;
+    EXPECT_TRUE(PoseNear(t.at_time(at).pose, in.poses[static_cast<std::size_t>(k)], 1e-8, 1e-8)) << k;
+  }
+  EXPECT_TRUE(PoseNear(t.at_time(t.duration()).pose, in.poses.back(), 1e-8, 1e-8));
+  EXPECT_TRUE(WithinLimits(sample(t), in.limits));
+  // The whole turn at 0.1 rad/s at most (per-coordinate budget / sqrt(3)): at least 2π/0.1 s.
+  EXPECT_GT(t.duration(), 2 * 3.14159265358979323846 / 0.1);
+}
+
+TEST(PosePathTest, BadPathsAreReported) {
+  PosePathInput in = paper_path();
+  PosePathTrajectory t;
+  Validation v;
+  PosePathInput one = in;
+  one.poses.resize(1);
+  EXPECT_EQ(plan_pose_path(one, t, &v), Result::ErrorInvalidWaypoint);
+  EXPECT_EQ(v.field, Field::IntermediatePoses);
+  PosePathInput bad = in;
+  bad.poses[1].orientation.coeffs() *= 2;
+  EXPECT_EQ(plan_pose_path(bad, t, &v), Result::ErrorNonUnitQuaternion);
+  EXPECT_NE(describe(v).find("intermediate_poses"), std::string::npos) << describe(v);
+  PosePathInput stop = in;
+  stop.stop_at = {2};
+  EXPECT_EQ(plan_pose_path(stop, t, &v), Result::ErrorInvalidWaypoint);
+  PosePathInput limits = in;
+  limits.limits.max_angular_velocity = -1;
+  EXPECT_EQ(plan_pose_path(limits, t, &v), Result::ErrorInvalidLimit);
+  EXPECT_EQ(v.field, Field::AngularMaxVelocity);
+}
+
+}  // namespace
+}  // namespace softmotion::testing

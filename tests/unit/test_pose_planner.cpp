@@ -1,0 +1,315 @@
+// softmotion — pose/pose_planner.hpp, pose_trajectory.hpp, pose_validate.hpp:
+// point-to-point geodesic moves (exact limits, time-optimal), the rotation-vector
+// formulation from any twist, the double cover, half turns, tiny and zero
+// rotations, and input errors naming their field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "softmotion/softmotion.hpp"
+#include "support/pose_checks.hpp"
+
+namespace softmotion::testing {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::Quaterniond axis_angle(double angle, const Eigen::Vector3d& axis) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+}
+
+PoseInput paper_move(double angle) {
+  PoseInput in;
+  in.limits = PoseLimits::paper();
+  in.current_pose.position << 0.4, -0.1, 0.3;
+  in.current_pose.orientation = axis_angle(0.7, Eigen::Vector3d(0, 1, 1));
+  in.target_pose.position = in.current_pose.position + Eigen::Vector3d(0.3, 0.1, -0.2);
+  in.target_pose.orientation = in.current_pose.orientation * axis_angle(angle, Eigen::Vector3d(1, 2, 3));
+  return in;
+}
+
+double one_axis_duration(double distance, const AxisLimits& limits) {
+  Profile p;
+  EXPECT_EQ(solve_min_time(AxisProblem{{0, 0, 0}, {distance, 0, 0}, limits}, p), Result::Finished);
+  return p.duration();
+}
+
+TEST(PosePlannerTest, PointToPointIsTheGeodesicUnderExactLimits) {
+  const PoseInput in = paper_move(2.5);
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished);
+  EXPECT_EQ(t.method(), PoseMethod::FixedAxis);
+  EXPECT_TRUE(t.limits_certified());
+  EXPECT_NEAR(t.rotation_angle(), 2.5, 1e-14);
+  const Eigen::Vector3d k_body = Eigen::Vector3d(1, 2, 3).normalized();
+  EXPECT_LT((t.rotation_axis() - in.current_pose.orientation * k_body).norm(), 1e-14);
+  // Time-optimal: the longer of the two 1-D optima (line limits min_i 0.15/|u_i|, ...).
+  const Eigen::Vector3d u = (in.target_pose.position - in.current_pose.position).normalized();
+  const double s = u.cwiseAbs().maxCoeff();
+  const double T_line = one_axis_duration(t.translation_length(), AxisLimits::symmetric(0.15 / s, 0.3 / s, 0.9 / s));
+  const double T_rot = one_axis_duration(2.5, AxisLimits::symmetric(0.1, 0.2, 0.6));
+  EXPECT_NEAR(t.duration(), std::fmax(T_line, T_rot), 1e-12);
+  // Along the way: on the line, about the fixed axis, unit norm, within the limits.
+  for (int k = 0; k <= 500; ++k) {
+    const PoseState st = t.at_time(t.duration() * k / 500);
+    const Eigen::Vector3d d = st.pose.position - in.current_pose.position;
+    EXPECT_LT((d - d.dot(u) * u).norm(), 1e-15);
+    const Eigen::Vector3d r = so3::log(in.current_pose.orientation.conjugate() * st.pose.orientation);
+    EXPECT_LT((r - r.dot(k_body) * k_body).norm(), 1e-14);
+    EXPECT_LT(st.twist.angular.cross(t.rotation_axis()).norm(), 1e-15);  // ω along the fixed world axis
+  }
+  const PoseSampleMaxima m = sample_maxima(t);
+  EXPECT_TRUE(WithinLimits(m, in.limits, 1e-12));
+  EXPECT_LT(m.norm_error, 1e-15);
+  // The rotation is the longer part: it saturates all three angular limits exactly.
+  EXPECT_NEAR(m.angular_velocity, 0.1, 1e-12);
+  EXPECT_NEAR(m.angular_acceleration, 0.2, 1e-12);
+  EXPECT_NEAR(m.angular_jerk, 0.6, 1e-12);
+  const PoseState end = t.at_time(t.duration());
+  EXPECT_TRUE(PoseNear(end.pose, in.target_pose, 1e-8, 1e-8));
+  EXPECT_LT(end.twist.angular.norm() + end.twist.linear.norm(), 1e-12);
+  EXPECT_TRUE(PoseNear(t.at_time(t.duration() + 5).pose, in.target_pose, 1e-8, 1e-8));  // at rest afterwards
+}
+
+TEST(PosePlannerTest, TwistMatchesFiniteDifferencesOfThePoses) {
+  const PoseInput in = paper_move(2.0);
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished);
+  const double h = 1e-5;
+  for (int k = 1; k < 100; ++k) {
+    const double s = t.duration() * k / 100;
+    const PoseState st = t.at_time(s);
+    const Pose a = t.pose_at_time(s - h), b = t.pose_at_time(s + h);
+    EXPECT_LT((st.twist.linear - (b.position - a.position) / (2 * h)).norm(), 1e-9);
+    Eigen::Quaterniond qd;
+    qd.coeffs() = (b.orientation.coeffs() - a.orientation.coeffs()) / (2 * h);
+    EXPECT_LT((st.twist.angular - so3::angular_velocity_from_derivative(st.pose.orientation, qd)).norm(), 1e-9);
+    const PoseState sa = t.at_time(s - h), sb = t.at_time(s + h);
+    // α has kinks at phase borders: a difference across one is off by up to |jerk| h/2.
+    EXPECT_LT((st.twist_rate.angular - (sb.twist.angular - sa.twist.angular) / (2 * h)).norm(), 0.6 * h);
+  }
+}
+
+TEST(PosePlannerTest, PhaseSynchronisationMovesBothPartsTogether) {
+  PoseInput in = paper_move(1.2);
+  in.synchronization = PoseSynchronization::Phase;
+  PoseTrajectory phase, time;
+  ASSERT_EQ(plan_pose(in, phase), Result::Finished);
+  in.synchronization = PoseSynchronization::Time;
+  ASSERT_EQ(plan_pose(in, time), Result::Finished);
+  EXPECT_EQ(phase.synchronization(), PoseSynchronization::Phase);
+  EXPECT_GE(phase.duration(), time.duration() * (1 - 1e-12));
+  for (int k = 0; k <= 200; ++k) {
+    const PoseState st = phase.at_time(phase.duration() * k / 200);
+    const double s = (st.pose.position - in.current_pose.position).norm() / phase.translation_length();
+    const double a = so3::angle_between(in.current_pose.orientation, st.pose.orientation) / phase.rotation_angle();
+    EXPECT_NEAR(s, a, 1e-12);
+  }
+  EXPECT_TRUE(WithinLimits(sample_maxima(phase), in.limits, 1e-12));
+  EXPECT_TRUE(PoseNear(phase.at_time(phase.duration()).pose, in.target_pose, 1e-8, 1e-8));
+}
+
+TEST(PosePlannerTest, NormLimitsBoundTheToolSpeedNotEachAxis) {
+  PoseInput in;
+  in.limits = PoseLimits::paper();
+  in.limits.max_linear_velocity.setConstant(std::numeric_limits<double>::infinity());
+  in.limits.max_linear_acceleration.setConstant(std::numeric_limits<double>::infinity());
+  in.limits.max_linear_jerk.setConstant(std::numeric_limits<double>::infinity());
+  in.limits.linear_norm_limits = NormLimits{0.15, 0.3, 0.9};
+  in.target_pose.position = Eigen::Vector3d(1, 1, 1).normalized() * 0.9;  // a diagonal
+  in.target_pose.orientation = axis_angle(0.2, Eigen::Vector3d::UnitZ());
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished);
+  const PoseSampleMaxima m = sample_maxima(t);
+  EXPECT_TRUE(WithinLimits(m, in.limits, 1e-12));
+  EXPECT_NEAR(m.linear_velocity, 0.15, 1e-12);  // the speed itself, not sqrt(3) x 0.15
+  EXPECT_NEAR(m.linear_acceleration, 0.3, 1e-12);
+  EXPECT_NEAR(t.duration(), one_axis_duration(0.9, AxisLimits::symmetric(0.15, 0.3, 0.9)), 1e-12);
+  // Per-axis limits on the same diagonal let the tool go sqrt(3) times faster.
+  in.limits = PoseLimits::paper();
+  PoseTrajectory per_axis;
+  ASSERT_EQ(plan_pose(in, per_axis), Result::Finished);
+  EXPECT_NEAR(sample_maxima(per_axis).linear_velocity, 0.15 * std::sqrt(3.0), 1e-12);
+}
+
+TEST(PosePlannerTest, QAndMinusQGiveTheSameMotion) {
+  PoseInput in = paper_move(2.9);
+  PoseTrajectory a, b, c;
+  ASSERT_EQ(plan_pose(in, a), Result::Finished);
+  in.target_pose.orientation.coeffs() *= -1;
+  ASSERT_EQ(plan_pose(in, b), Result::Finished);
+  in.current_pose.orientation.coeffs() *= -1;
+  ASSERT_EQ(plan_pose(in, c), Result::Finished);
+  EXPECT_EQ(a.duration(), b.duration());
+  EXPECT_EQ(a.duration(), c.duration());
+  for (int k = 0; k <= 100; ++k) {
+    const double s = a.duration() * k / 100;
+    const PoseState x = a.at_time(s), y = b.at_time(s), z = c.at_time(s);
+    EXPECT_EQ(x.pose.orientation.coeffs(), y.pose.orientation.coeffs());
+    EXPECT_EQ(x.twist.angular, y.twist.angular);
+    // A negated start flips the sign of every sampled quaternion, not the rotation.
+    EXPECT_LT(so3::angle_between(x.pose.orientation, z.pose.orientation), 1e-15);
+    EXPECT_EQ(x.twist.angular, z.twist.angular);
+  }
+}
+
+TEST(PosePlannerTest, HalfTurnsAndRotationsNearPi) {
+  const Eigen::Vector3d k = Eigen::Vector3d(-1, 2, 0.5).normalized();
+  for (const double angle : {kPi, kPi - 1e-12, kPi - 1e-6, kPi + 1e-12, kPi + 1e-6}) {
+    PoseInput in = paper_move(0.0);
+    in.target_pose.orientation = in.current_pose.orientation * axis_angle(angle, k);
+    if (angle == kPi) in.target_pose.orientation = in.current_pose.orientation * Eigen::Quaterniond(0, k.x(), k.y(), k.z());
+    PoseTrajectory t;
+    ASSERT_EQ(plan_pose(in, t), Result::Finished) << angle;
+    EXPECT_NEAR(t.rotation_angle(), angle > kPi ? 2 * kPi - angle : angle, 1e-14) << angle;
+    EXPECT_TRUE(PoseNear(t.at_time(t.duration()).pose, in.target_pose, 1e-8, 1e-8)) << angle;
+    EXPECT_TRUE(WithinLimits(sample_maxima(t, 400), in.limits, 1e-12)) << angle;
+    PoseInput minus = in;
+    minus.target_pose.orientation.coeffs() *= -1;
+    PoseTrajectory m;
+    ASSERT_EQ(plan_pose(minus, m), Result::Finished);
+    EXPECT_EQ(m.at_time(0.4 * m.duration()).pose.orientation.coeffs(), t.at_time(0.4 * t.duration()).pose.orientation.coeffs());
+  }
+}
+
+TEST(PosePlannerTest, TinyAndZeroMotions) {
+  for (const double angle : {1e-9, 1e-12, 0.0}) {
+    PoseInput in = paper_move(0.0);
+    in.target_pose.orientation = in.current_pose.orientation * axis_angle(angle, Eigen::Vector3d(0, 0, 1));
+    PoseTrajectory t;
+    ASSERT_EQ(plan_pose(in, t), Result::Finished) << angle;
+    EXPECT_NEAR(t.rotation_angle(), angle, 1e-15);
+    const PoseState end = t.at_time(t.duration());
+    EXPECT_TRUE(PoseNear(end.pose, in.target_pose, 1e-8, 1e-8));
+    EXPECT_NEAR(so3::angle_between(end.pose.orientation, in.target_pose.orientation), 0.0, 1e-15) << angle;
+    EXPECT_TRUE(WithinLimits(sample_maxima(t, 200), in.limits, 1e-12));
+  }
+  // Rotation only, translation only, nothing.
+  PoseInput rot;
+  rot.limits = PoseLimits::paper();
+  rot.target_pose.orientation = axis_angle(1.0, Eigen::Vector3d::UnitX());
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(rot, t), Result::Finished);
+  EXPECT_NEAR(t.duration(), one_axis_duration(1.0, AxisLimits::symmetric(0.1, 0.2, 0.6)), 1e-12);
+  EXPECT_EQ(t.at_time(0.5 * t.duration()).pose.position, Eigen::Vector3d::Zero());
+  PoseInput lin;
+  lin.limits = PoseLimits::paper();
+  lin.target_pose.position << 0, 0.2, 0;
+  ASSERT_EQ(plan_pose(lin, t), Result::Finished);
+  EXPECT_EQ(t.at_time(0.5 * t.duration()).pose.orientation.coeffs(), Eigen::Quaterniond::Identity().coeffs());
+  EXPECT_EQ(t.rotation_axis(), Eigen::Vector3d::Zero());
+  PoseInput none;
+  none.limits = PoseLimits::paper();
+  ASSERT_EQ(plan_pose(none, t), Result::Finished);
+  EXPECT_EQ(t.duration(), 0.0);
+}
+
+TEST(PosePlannerTest, AnyStartTwistUsesTheRotationVectorAndKeepsTheLimits) {
+  PoseInput in = paper_move(2.5);
+  in.current_twist.linear << 0.05, 0, 0.01;
+  in.current_twist.angular << 0.03, -0.05, 0.02;
+  in.current_twist_rate.angular << 0.05, 0.05, 0;
+  in.target_twist.angular << 0.0, 0.02, 0.01;
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished);
+  EXPECT_EQ(t.method(), PoseMethod::RotationVector);
+  const PoseState s0 = t.at_time(0);
+  EXPECT_TRUE(PoseNear(s0.pose, in.current_pose, 1e-15, 1e-15));
+  EXPECT_LT((s0.twist.angular - in.current_twist.angular).norm(), 1e-15);
+  EXPECT_LT((s0.twist_rate.angular - in.current_twist_rate.angular).norm(), 1e-15);
+  EXPECT_LT((s0.twist.linear - in.current_twist.linear).norm(), 1e-15);
+  const PoseState end = t.at_time(t.duration());
+  EXPECT_TRUE(PoseNear(end.pose, in.target_pose, 1e-8, 1e-8));
+  EXPECT_LT((end.twist.angular - in.target_twist.angular).norm(), 1e-8);
+  EXPECT_TRUE(t.limits_certified());
+  const PoseSampleMaxima m = sample_maxima(t);
+  EXPECT_TRUE(WithinLimits(m, in.limits));
+  EXPECT_TRUE(WithinBounds(m, t.angular_bounds()));
+}
+
+TEST(PosePlannerTest, VelocityControlReachesTheTwist) {
+  PoseInput in;
+  in.limits = PoseLimits::paper();
+  in.control_interface = ControlInterface::Velocity;
+  in.current_pose.orientation = axis_angle(1.0, Eigen::Vector3d(1, 1, 0));
+  in.current_twist.angular << 0.06, 0.0, -0.05;
+  in.target_twist.angular << 0.0, 0.08, 0.0;
+  in.target_twist.linear << 0.1, 0.0, -0.05;
+  in.target_pose.position << 1e300, 0, 0;  // ignored under velocity control (not even validated)
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished);
+  const PoseState end = t.at_time(t.duration());
+  EXPECT_LT((end.twist.angular - in.target_twist.angular).norm(), 1e-8);
+  EXPECT_LT((end.twist.linear - in.target_twist.linear).norm(), 1e-12);
+  EXPECT_LT(end.twist_rate.angular.norm(), 1e-9);
+  const PoseSampleMaxima m = sample_maxima(t);
+  EXPECT_TRUE(WithinBounds(m, t.angular_bounds()));
+  if (t.limits_certified()) {
+    EXPECT_TRUE(WithinLimits(m, in.limits));
+  }
+}
+
+TEST(PosePlannerTest, BadInputsNameTheirField) {
+  struct Case {
+    const char* what;
+    std::function<void(PoseInput&)> edit;
+    Result code;
+    Field field;
+    int axis;
+    const char* message;
+  };
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const Case cases[] = {
+      {"non-unit current", [](PoseInput& p) { p.current_pose.orientation.coeffs() *= 1.1; },
+       Result::ErrorNonUnitQuaternion, Field::CurrentOrientation, -1, "current_pose.orientation is not a unit quaternion"},
+      {"non-unit target", [](PoseInput& p) { p.target_pose.orientation = Eigen::Quaterniond(1, 0, 0, 3e-3); },
+       Result::ErrorNonUnitQuaternion, Field::TargetOrientation, -1, "1e-06"},
+      {"zero quaternion", [](PoseInput& p) { p.target_pose.orientation = Eigen::Quaterniond(0, 0, 0, 0); },
+       Result::ErrorNonUnitQuaternion, Field::TargetOrientation, -1, "norm 0"},
+      {"NaN quaternion", [nan](PoseInput& p) { p.current_pose.orientation.x() = nan; }, Result::ErrorNotFinite,
+       Field::CurrentOrientation, 1, "current_pose.orientation[1] is not finite"},
+      {"NaN position", [nan](PoseInput& p) { p.target_pose.position.z() = nan; }, Result::ErrorNotFinite,
+       Field::TargetPosePosition, 2, "target_pose.position[2]"},
+      {"huge twist", [](PoseInput& p) { p.current_twist.linear.y() = 1e13; }, Result::ErrorOutOfRange,
+       Field::CurrentTwistLinear, 1, "current_twist.linear[1]"},
+      {"zero angular jerk", [](PoseInput& p) { p.limits.max_angular_jerk = 0; }, Result::ErrorInvalidLimit,
+       Field::AngularMaxJerk, -1, "angular_limits.max_jerk = 0 must be > 0"},
+      {"negative linear limit", [](PoseInput& p) { p.limits.max_linear_acceleration[2] = -1; },
+       Result::ErrorInvalidLimit, Field::LinearMaxAcceleration, 2, "linear_limits.max_acceleration[2]"},
+      {"infinite per-axis without norm", [inf](PoseInput& p) { p.limits.max_linear_velocity[0] = inf; },
+       Result::ErrorInvalidLimit, Field::LinearMaxVelocity, 0, "only when linear_norm_limits"},
+      {"NaN norm limit", [nan](PoseInput& p) { p.limits.linear_norm_limits = NormLimits{nan, 1, 1}; },
+       Result::ErrorNotFinite, Field::LinearNormMaxVelocity, -1, "linear_norm_limits.max_velocity"},
+      {"target omega too fast", [](PoseInput& p) { p.target_twist.angular << 0.08, 0.08, 0; },
+       Result::ErrorTargetOutsideLimits, Field::TargetTwistAngular, -1,
+       "target_twist.angular has norm 0.11313708498984761, above angular_limits.max_velocity = 0.10000000000000001"},
+      {"target linear too fast", [](PoseInput& p) { p.target_twist.linear << 0, 0.2, 0; },
+       Result::ErrorTargetOutsideLimits, Field::TargetTwistLinear, 1, "above linear_limits.max_velocity[1]"},
+      {"bad interface", [](PoseInput& p) { p.control_interface = static_cast<ControlInterface>(7); },
+       Result::ErrorInvalidOption, Field::ControlInterface, -1, "control_interface"},
+      {"negative minimum duration", [](PoseInput& p) { p.minimum_duration = -1; }, Result::ErrorInvalidDuration,
+       Field::MinimumDuration, -1, "minimum_duration"},
+  };
+  for (const Case& c : cases) {
+    PoseInput in = paper_move(1.0);
+    c.edit(in);
+    PoseTrajectory t;
+    Validation v;
+    EXPECT_EQ(plan_pose(in, t, &v), c.code) << c.what;
+    EXPECT_EQ(v.field, c.field) << c.what;
+    EXPECT_EQ(v.axis, c.axis) << c.what;
+    EXPECT_NE(describe(v).find(c.message), std::string::npos) << c.what << ": " << describe(v);
+  }
+  // Within the tolerance a quaternion is accepted (and normalised: the same rotation).
+  PoseInput in = paper_move(1.0);
+  in.target_pose.orientation.coeffs() *= 1 + 0.9e-6;
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished);
+  EXPECT_NEAR(t.at_time(t.duration()).pose.orientation.norm(), 1.0, 1e-15);
+  EXPECT_TRUE(PoseNear(t.at_time(t.duration()).pose, in.target_pose, 1e-8, 1e-8));
+}
+
+}  // namespace
+}  // namespace softmotion::testing
