@@ -16,6 +16,7 @@ option(SOFTMOTION_INSTALL "Generate the install target" ${SOFTMOTION_MASTER_PROJ
 option(SOFTMOTION_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" OFF)
 option(SOFTMOTION_WERROR "Treat compiler warnings as errors" OFF)
 option(SOFTMOTION_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SOFTMOTION_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; implies the sanitizers; see scripts/fuzz)" OFF)
 
 if(SOFTMOTION_MASTER_PROJECT AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -29,7 +30,7 @@ include(cmake/SoftmotionCompileOptions.cmake)
 
 add_subdirectory(src)
 
-if(SOFTMOTION_BUILD_TESTS OR SOFTMOTION_BUILD_BENCHMARKS)
+if(SOFTMOTION_BUILD_TESTS OR SOFTMOTION_BUILD_BENCHMARKS OR SOFTMOTION_FUZZ)
   add_subdirectory(tests/support)
 endif()
 if(SOFTMOTION_BUILD_TESTS)
@@ -39,8 +40,16 @@ endif()
 if(SOFTMOTION_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(SOFTMOTION_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(SOFTMOTION_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+
+option(SOFTMOTION_BUILD_DOCS "Add the 'docs' target (Doxygen API reference)" ${SOFTMOTION_MASTER_PROJECT})
+if(SOFTMOTION_BUILD_DOCS)
+  add_subdirectory(docs)
 endif()
 
 if(SOFTMOTION_INSTALL)

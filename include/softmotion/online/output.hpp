@@ -11,7 +11,10 @@ namespace softmotion {
 /// What `OnlineGenerator::update` produces each control cycle.
 template <int N>
 struct Output {
-  Vector<N> new_position, new_velocity, new_acceleration, new_jerk;  ///< the state to command this cycle
+  Vector<N> new_position;      ///< [unit] position to command this cycle
+  Vector<N> new_velocity;      ///< [unit/s] velocity to command this cycle
+  Vector<N> new_acceleration;  ///< [unit/s²] acceleration to command this cycle
+  Vector<N> new_jerk;          ///< [unit/s³] jerk during this cycle
   double time = 0.0;                     ///< [s] time reached in the current trajectory
   bool new_calculation = false;          ///< true when this cycle re-planned
   double calculation_duration_us = 0.0;  ///< [µs] time spent re-planning this cycle (0 otherwise)

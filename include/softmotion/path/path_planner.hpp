@@ -27,7 +27,9 @@ namespace softmotion {
 /// Per-segment limits that replace the path's per-axis limits on one segment.
 template <int N>
 struct SegmentLimits {
-  Vector<N> max_velocity, max_acceleration, max_jerk;  ///< symmetric, per axis
+  Vector<N> max_velocity;      ///< [unit/s] > 0, symmetric, per axis
+  Vector<N> max_acceleration;  ///< [unit/s²] > 0
+  Vector<N> max_jerk;          ///< [unit/s³] > 0
 };
 
 /// Input of `plan_path`.
@@ -35,24 +37,30 @@ template <int N>
 struct PathInput {
   /// P0 (the start, at rest) ... Pn (the end, at rest); at least two points.
   std::vector<Vector<N>> positions;
-  Vector<N> max_velocity, max_acceleration, max_jerk;  ///< per axis
-  std::optional<Vector<N>> min_velocity, min_acceleration;
+  Vector<N> max_velocity;                     ///< [unit/s] > 0, per axis
+  Vector<N> max_acceleration;                 ///< [unit/s²] > 0
+  Vector<N> max_jerk;                         ///< [unit/s³] > 0
+  std::optional<Vector<N>> min_velocity;      ///< [unit/s] <= 0; default -max_velocity
+  std::optional<Vector<N>> min_acceleration;  ///< [unit/s²] < 0; default -max_acceleration
   std::optional<NormLimits> norm_limits;               ///< limits on |v|, |a|, |j| of the tool
   /// [unit] largest allowed closest-approach distance of the path to each via point.
   double corner_tolerance = std::numeric_limits<double>::infinity();
   std::vector<int> stop_at;                               ///< via points (1 .. n-1) where the motion stops
   std::vector<std::optional<SegmentLimits<N>>> segment_limits;  ///< empty, or one per segment
 
+  /// Fixed N: limits zero (they must be set), no points.
   template <int M = N, std::enable_if_t<M != Dynamic, int> = 0>
   PathInput() noexcept {
     max_velocity.setZero();
     max_acceleration.setZero();
     max_jerk.setZero();
   }
+  /// Dynamic N: `axes` entries per limit vector (allocates).
   template <int M = N, std::enable_if_t<M == Dynamic, int> = 0>
   explicit PathInput(int axes) : max_velocity(Vector<N>::Zero(axes)), max_acceleration(Vector<N>::Zero(axes)),
                                  max_jerk(Vector<N>::Zero(axes)) {}
 
+  /// Number of axes (the size of max_velocity).
   [[nodiscard]] int axes() const noexcept { return static_cast<int>(max_velocity.size()); }
 };
 
@@ -89,9 +97,31 @@ Input<N> segment_input(const PathInput<N>& in, int k, const Vector<N>& from, con
   return s;
 }
 
+/// The first forward-only axis (min_velocity = 0) that segment k moves backwards, or -1.
+template <int N>
+int backward_axis(const PathInput<N>& in, int k, const Vector<N>& from, const Vector<N>& to) noexcept {
+  const bool own_limits = k < static_cast<int>(in.segment_limits.size()) && in.segment_limits[static_cast<std::size_t>(k)];
+  if (own_limits || !in.min_velocity) return -1;  // per-segment limits are symmetric
+  for (int i = 0; i < in.axes(); ++i) {
+    if ((*in.min_velocity)[i] == 0 && to[i] < from[i]) return i;
+  }
+  return -1;
+}
+
+/// The report of a segment that cannot be planned: the point it leads to, and the
+/// forward-only axis that would have to move backwards.
+template <int N>
+Validation segment_failure(const PathInput<N>& in, Result r, int k, int to_index, const Vector<N>& from,
+                           const Vector<N>& to) noexcept {
+  return Validation{r, Field::IntermediatePositions, backward_axis(in, k, from, to), static_cast<double>(to_index), 0.0};
+}
+
 template <int N>
 Result plan_segment(const PathInput<N>& in, int k, const Vector<N>& from, const Vector<N>& to, double speed,
                     LineSegment<N>& out) noexcept {
+  // A forward-only axis moving backwards: the straight line is impossible. (This
+  // used to surface as ErrorInvalidWaypoint without naming the axis.)
+  if (backward_axis(in, k, from, to) >= 0) return Result::ErrorPositionUnreachable;
   const Input<N> s = segment_input(in, k, from, to);
   LineProblem<N> lp;
   if (!make_line<N>(s, lp)) return Result::ErrorInvalidWaypoint;
@@ -296,18 +326,23 @@ template <int N>
     pts.push_back(in.positions[k]);
     index.push_back(static_cast<int>(k));
   }
-  out.clear();
+  detail::PathTrajectoryAccess<N>::clear(out);
   const int m = static_cast<int>(pts.size()) - 1;  // segments
   if (m == 0) {  // nowhere to go: one empty section at rest
     Trajectory<N> t = make_trajectory<N>(n);
     for (int i = 0; i < n; ++i) detail::TrajectoryAccess<N>::profile(t, i).reset(State{pts[0][i], 0, 0});
-    out.append(t);
+    detail::PathTrajectoryAccess<N>::append(out, t);
     return Result::Finished;
   }
   std::vector<char> stop(static_cast<std::size_t>(m + 1), 0);  // per kept point
   for (int s : in.stop_at) {
-    for (int k = 1; k < m; ++k) {
-      if (index[static_cast<std::size_t>(k)] == s) stop[static_cast<std::size_t>(k)] = 1;
+    // A stop at a repeated point applies to the kept point it was merged into (the
+    // last kept index <= s): the same position. It used to be dropped silently.
+    for (int k = m - 1; k >= 1; --k) {
+      if (index[static_cast<std::size_t>(k)] <= s) {
+        if (index[static_cast<std::size_t>(k + 1)] > s) stop[static_cast<std::size_t>(k)] = 1;
+        break;
+      }
     }
   }
   auto seg_limits_index = [&](int kept_segment) {
@@ -327,7 +362,10 @@ template <int N>
       const Result r = detail::plan_segment(in, seg_limits_index(k), pts[static_cast<std::size_t>(k)],
                                             pts[static_cast<std::size_t>(k + 1)], 1.0, full);
       if (r != Result::Finished) {
-        if (details) *details = Validation{r, Field::IntermediatePositions, -1, static_cast<double>(index[k]), 0.0};
+        if (details) {
+          *details = detail::segment_failure(in, r, seg_limits_index(k), index[static_cast<std::size_t>(k + 1)],
+                                             pts[static_cast<std::size_t>(k)], pts[static_cast<std::size_t>(k + 1)]);
+        }
         return r;
       }
       stop_total += full.line.duration();
@@ -341,15 +379,18 @@ template <int N>
   std::vector<TransitionReport<N>> reports(static_cast<std::size_t>(m + 1));
   Input<N> ti = make_input<N>(n);
   auto attempt = [&]() -> Result {
-  out.clear();
-  out.set_stop_duration(stop_total);
+  detail::PathTrajectoryAccess<N>::clear(out);
+  detail::PathTrajectoryAccess<N>::set_stop_duration(out, stop_total);
   for (int iteration = 0; iteration < 60; ++iteration) {
     for (int k = 0; k < m; ++k) {
       const Result r = detail::plan_segment(in, seg_limits_index(k), pts[static_cast<std::size_t>(k)],
                                             pts[static_cast<std::size_t>(k + 1)], speed_of(k),
                                             seg[static_cast<std::size_t>(k)]);
       if (r != Result::Finished) {
-        if (details) *details = Validation{r, Field::IntermediatePositions, -1, static_cast<double>(index[k]), 0.0};
+        if (details) {
+          *details = detail::segment_failure(in, r, seg_limits_index(k), index[static_cast<std::size_t>(k + 1)],
+                                             pts[static_cast<std::size_t>(k)], pts[static_cast<std::size_t>(k + 1)]);
+        }
         return r;
       }
     }
@@ -439,7 +480,7 @@ template <int N>
     if (last > first || k == 0) {
       Trajectory<N> body = make_trajectory<N>(n);
       detail::line_part(s, first, last, p, vel, acc, body);
-      out.append(body);
+      detail::PathTrajectoryAccess<N>::append(out, body);
       end_state(body);
     }
     if (k + 1 < m && !stop[static_cast<std::size_t>(k + 1)]) {
@@ -466,7 +507,7 @@ template <int N>
         return Result::ErrorNoSolution;
       }
       reports[static_cast<std::size_t>(k + 1)].start_time = out.duration();
-      out.append(t);
+      detail::PathTrajectoryAccess<N>::append(out, t);
       // The next body starts from the transition's exact target (the transition
       // reaches it within the end-state tolerances): a residual acceleration of
       // 1e-13 would otherwise drift the cruise past the velocity limit.
@@ -477,7 +518,7 @@ template <int N>
       reports[static_cast<std::size_t>(k + 1)].start_time = out.duration();  // the stop, at the end of the body
     }
   }
-  for (int k = 1; k < m; ++k) out.mutable_transitions().push_back(reports[static_cast<std::size_t>(k)]);
+  for (int k = 1; k < m; ++k) detail::PathTrajectoryAccess<N>::transitions(out).push_back(reports[static_cast<std::size_t>(k)]);
   return Result::Finished;
   };
   Result r = attempt();

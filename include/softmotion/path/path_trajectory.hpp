@@ -27,6 +27,11 @@ struct TransitionReport {
   double speed_factor = 1.0;          ///< cruise speeds around this via point scaled by this (tolerances)
 };
 
+namespace detail {
+template <int N>
+struct PathTrajectoryAccess;
+}  // namespace detail
+
 /// A motion through via points as consecutive N-axis sections. It allocates
 /// (its size grows with the number of via points), so it is planned offline;
 /// queries are allocation-free.
@@ -39,9 +44,13 @@ class PathTrajectory {
  public:
   PathTrajectory() = default;
 
+  /// [s] duration of the whole motion.
   [[nodiscard]] double duration() const noexcept { return starts_.empty() ? 0.0 : starts_.back() + last_duration(); }
+  /// Number of axes (0 before planning).
   [[nodiscard]] int axes() const noexcept { return sections_.empty() ? 0 : sections_.front().axes(); }
+  /// Number of sections: the bodies (accelerate, cruise, decelerate or parts of them) and transitions.
   [[nodiscard]] int section_count() const noexcept { return static_cast<int>(sections_.size()); }
+  /// Section k (0 <= k < section_count()), an N-axis trajectory of its own time.
   [[nodiscard]] const Trajectory<N>& section(int k) const noexcept { return sections_[static_cast<std::size_t>(k)]; }
   /// [s] start time of section k.
   [[nodiscard]] double section_start(int k) const noexcept { return starts_[static_cast<std::size_t>(k)]; }
@@ -54,6 +63,7 @@ class PathTrajectory {
     const double local = std::clamp(t - starts_[static_cast<std::size_t>(k)], 0.0, s.duration());
     s.at_time(local, position, velocity, acceleration, jerk);
   }
+  /// Position of every axis at `t` [s].
   void at_time(double t, Vector<N>& position) const noexcept {
     const int k = section_at(t);
     const Trajectory<N>& s = sections_[static_cast<std::size_t>(k)];
@@ -89,21 +99,8 @@ class PathTrajectory {
   /// [s] duration if the motion stopped at every via point.
   [[nodiscard]] double duration_stop_at_via() const noexcept { return stop_duration_; }
 
-  /// Building (the planner's; not needed by users).
-  void clear() {
-    sections_.clear();
-    starts_.clear();
-    transitions_.clear();
-    stop_duration_ = 0.0;
-  }
-  void append(const Trajectory<N>& s) {
-    starts_.push_back(duration());
-    sections_.push_back(s);
-  }
-  std::vector<TransitionReport<N>>& mutable_transitions() { return transitions_; }
-  void set_stop_duration(double d) noexcept { stop_duration_ = d; }
-
  private:
+  friend struct detail::PathTrajectoryAccess<N>;
   double last_duration() const noexcept { return sections_.back().duration(); }
   int section_at(double t) const noexcept {
     // Last section starting at or before t (binary search; at least one section).
@@ -117,5 +114,24 @@ class PathTrajectory {
   std::vector<TransitionReport<N>> transitions_;
   double stop_duration_ = 0.0;
 };
+
+namespace detail {
+/// The planner's write access to a PathTrajectory (not API).
+template <int N>
+struct PathTrajectoryAccess {
+  static void clear(PathTrajectory<N>& p) {
+    p.sections_.clear();
+    p.starts_.clear();
+    p.transitions_.clear();
+    p.stop_duration_ = 0.0;
+  }
+  static void append(PathTrajectory<N>& p, const Trajectory<N>& s) {
+    p.starts_.push_back(p.duration());
+    p.sections_.push_back(s);
+  }
+  static std::vector<TransitionReport<N>>& transitions(PathTrajectory<N>& p) { return p.transitions_; }
+  static void set_stop_duration(PathTrajectory<N>& p, double d) noexcept { p.stop_duration_ = d; }
+};
+}  // namespace detail
 
 }  // namespace softmotion

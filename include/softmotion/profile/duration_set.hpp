@@ -27,11 +27,13 @@ struct Interval {
 /// Invariant: `t_min >= 0`; `t_min <= blocked[0].lo < blocked[0].hi <= blocked[1].lo < blocked[1].hi`
 /// (`hi` may be +infinity).
 struct DurationSet {
+  /// Most blocked intervals a set holds (no case with more has been found;
+  /// docs/math/duration_sets.md).
   static constexpr int kMaxBlocked = 2;
 
-  double t_min = 0.0;          ///< [s] the time-optimal duration
-  int n_blocked = 0;           ///< number of blocked intervals in use
-  Interval blocked[kMaxBlocked];
+  double t_min = 0.0;             ///< [s] the time-optimal duration
+  int n_blocked = 0;              ///< number of blocked intervals in use
+  Interval blocked[kMaxBlocked];  ///< [s] the blocked open intervals, increasing; the first `n_blocked` are used
 
   /// True when `t` is a feasible duration: `t >= t_min` and not inside a blocked interval.
   [[nodiscard]] constexpr bool contains(double t) const noexcept {

@@ -41,6 +41,8 @@ struct PositionExtrema {
 /// The profile holds no heap memory; copying it is a memcpy.
 class Profile {
  public:
+  /// Capacity: 7 phases of a seven-segment motion, 2 of a brake, and room for a
+  /// blend of two extremal profiles (step 2).
   static constexpr int kMaxPhases = 16;
 
   /// Empty profile at rest at position 0.

@@ -50,19 +50,25 @@ struct NormLimits {
 /// sized by its constructor. Vectors start at zero (limits too: they must be set).
 template <int N>
 struct Input {
-  Vector<N> current_position, current_velocity, current_acceleration;  ///< [unit], [unit/s], [unit/s²]
-  Vector<N> target_position, target_velocity, target_acceleration;     ///< [unit], [unit/s], [unit/s²]
-  Vector<N> max_velocity, max_acceleration, max_jerk;                  ///< [unit/s] > 0, [unit/s²] > 0, [unit/s³] > 0
+  Vector<N> current_position;      ///< [unit] start position
+  Vector<N> current_velocity;      ///< [unit/s] start velocity (may lie outside the limits: the axis brakes first)
+  Vector<N> current_acceleration;  ///< [unit/s²] start acceleration (likewise)
+  Vector<N> target_position;       ///< [unit] target position (ignored by velocity-controlled axes)
+  Vector<N> target_velocity;       ///< [unit/s] target velocity, within [min_velocity, max_velocity]
+  Vector<N> target_acceleration;   ///< [unit/s²] target acceleration, within the limits and holdable
+  Vector<N> max_velocity;          ///< [unit/s] > 0
+  Vector<N> max_acceleration;      ///< [unit/s²] > 0
+  Vector<N> max_jerk;              ///< [unit/s³] > 0
   std::optional<Vector<N>> min_velocity;      ///< [unit/s] <= 0; default -max_velocity
   std::optional<Vector<N>> min_acceleration;  ///< [unit/s²] < 0; default -max_acceleration
 
-  Synchronization synchronization = Synchronization::Time;
+  Synchronization synchronization = Synchronization::Time;  ///< how the axes are coordinated
   ControlInterface control_interface = ControlInterface::Position;      ///< for every axis ...
   std::optional<AxisArray<ControlInterface, N>> per_axis_control_interface;  ///< ... unless given per axis
   std::optional<NormLimits> norm_limits;  ///< with Phase: limits on |v|, |a|, |j| of the straight line
 
   double minimum_duration = 0.0;  ///< [s] the synchronised duration is at least this
-  DurationDiscretization duration_discretization = DurationDiscretization::Continuous;
+  DurationDiscretization duration_discretization = DurationDiscretization::Continuous;  ///< any duration, or a multiple of control_period
   double control_period = 0.0;    ///< [s] > 0 when the duration is discrete
   DurationSets duration_sets = DurationSets::AsNeeded;  ///< which Trajectory::duration_set are filled
 

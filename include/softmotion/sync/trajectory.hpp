@@ -44,6 +44,7 @@ class Trajectory {
     resize(axes);
   }
 
+  /// Number of axes.
   [[nodiscard]] int axes() const noexcept { return static_cast<int>(min_durations_.size()); }
   /// Duration of the whole motion [s].
   [[nodiscard]] double duration() const noexcept { return duration_; }
