@@ -127,7 +127,9 @@ std::string describe(const Validation& v) {
   const std::string f = field_ref(v.field, v.axis);
   const std::string x = number(v.value);
   // Via points report the index of the point as the value (the axis is the coordinate).
-  if (v.field == Field::IntermediatePositions && (v.code == Result::ErrorNotFinite || v.code == Result::ErrorOutOfRange)) {
+  // (An ErrorOutOfRange with bound 0 comes from a solver, not from the magnitude test.)
+  if (v.field == Field::IntermediatePositions &&
+      (v.code == Result::ErrorNotFinite || (v.code == Result::ErrorOutOfRange && v.bound != 0))) {
     return f + " of via point " + x +
            (v.code == Result::ErrorNotFinite ? " is not finite" : " exceeds the supported magnitude " + number(v.bound));
   }

@@ -85,21 +85,30 @@ bool reaches_target(const Prepared& pr, const Profile& profile, double extra_tra
          std::fabs(e.acceleration - pr.q.af) <= pr.tol.a;
 }
 
-Result fallback_failure(const Prepared& pr, double duration) noexcept {
+bool beyond_supported_range(const Prepared& pr, double duration) noexcept {
   // ALGORITHM.md §8: limits in [1e-3, 1e6] (jerk up to 1e9), displacements up to
   // 1e4, durations up to 1e4 s.
   const Problem1& q = pr.q;
   auto outside = [](double x, double lo, double hi) { return std::fabs(x) < lo || std::fabs(x) > hi; };
+  return duration > 1e4 || std::fabs(q.D + pr.brake.p) > 1e4 || outside(q.v_max, 1e-3, 1e6) ||
+         (q.v_min != 0 && outside(q.v_min, 1e-3, 1e6)) || outside(q.a_max, 1e-3, 1e6) || outside(q.a_min, 1e-3, 1e6) ||
+         outside(q.j, 1e-3, 1e9) || std::fabs(pr.start.velocity) > 1e6 || std::fabs(pr.start.acceleration) > 1e6 ||
+         pr.brake.duration > 1e4;
+}
+
+Result fallback_failure(const Prepared& pr, double duration) noexcept {
+  const Problem1& q = pr.q;
   // No motion is shorter than its velocity change at the largest acceleration, or
   // its displacement at the largest velocity (when the fall-back found no duration).
   const double fastest = std::fmax(std::fabs(q.vf - q.v0) / (q.vf > q.v0 ? q.a_max : -q.a_min),
                                    std::fabs(q.D) / std::fmax(q.v_max, -q.v_min));
   duration = std::fmax(duration, pr.brake.duration + fastest);
-  const bool beyond = duration > 1e4 || std::fabs(q.D + pr.brake.p) > 1e4 || outside(q.v_max, 1e-3, 1e6) ||
-                      (q.v_min != 0 && outside(q.v_min, 1e-3, 1e6)) || outside(q.a_max, 1e-3, 1e6) ||
-                      outside(q.a_min, 1e-3, 1e6) || outside(q.j, 1e-3, 1e9) || std::fabs(pr.start.velocity) > 1e6 ||
-                      std::fabs(pr.start.acceleration) > 1e6 || pr.brake.duration > 1e4;
-  return beyond ? Result::ErrorOutOfRange : Result::ErrorNoSolution;
+  return beyond_supported_range(pr, duration) ? Result::ErrorOutOfRange : Result::ErrorNoSolution;
+}
+
+Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile) noexcept {
+  if (r != Result::Finished || !beyond_supported_range(pr, profile.duration())) return r;
+  return reaches_target(pr, profile) ? r : Result::ErrorOutOfRange;
 }
 
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept {

@@ -52,6 +52,17 @@ bool reaches_target(const Prepared& pr, const Profile& profile, double extra_tra
 /// precision), ErrorNoSolution inside it (a bug).
 Result fallback_failure(const Prepared& pr, double duration) noexcept;
 
+/// True when the problem or a motion of `duration` [s] lies beyond the supported
+/// range of ALGORITHM.md §8.
+bool beyond_supported_range(const Prepared& pr, double duration) noexcept;
+
+/// The last word on a Finished answer beyond the supported range: there the closed
+/// forms' candidates, checked in their own relative arithmetic, may differ from the
+/// profile's stored states (fuzzing: a start at 2.4e8 against v_min = -1 ended 1e6
+/// off its target), so the stored states are checked and ErrorOutOfRange replaces
+/// a profile that misses. Inside the range `r` passes unchanged (no cost).
+Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile) noexcept;
+
 /// Profile = brake phases followed by the candidate's phases.
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept;
 

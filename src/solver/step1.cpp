@@ -103,10 +103,7 @@ void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSe
 
 namespace detail {
 namespace {
-Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durations, bool validated) noexcept {
-  detail::Prepared pr;
-  const Result r = detail::prepare(problem, pr, validated);
-  if (r != Result::Finished) return r;
+Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationSet* durations) noexcept {
   const detail::Problem1& q = pr.q;
   // (Not for a displacement within the position tolerance: the enumeration returns
   // the empty profile there, already at the target; fuzzing found this path giving
@@ -176,6 +173,13 @@ Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durat
     }
   }
   return Result::Finished;
+}
+
+Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durations, bool validated) noexcept {
+  detail::Prepared pr;
+  const Result r = detail::prepare(problem, pr, validated);
+  if (r != Result::Finished) return r;
+  return detail::check_beyond_range(pr, min_time_prepared(pr, profile, durations), profile);
 }
 
 }  // namespace

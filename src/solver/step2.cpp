@@ -100,14 +100,21 @@ Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noex
     return Result::ErrorDurationInfeasible;
   }
   const bool rest_to_rest = is_rest_to_rest(q);
+  // A displacement within the position tolerance counts as done for the duration
+  // set (every duration from 0 on), so durations shorter than the closed form's
+  // go to the general search, which finds the motion already at its target
+  // (fuzzing: D = 1e-15 refused at T = 3e-9 s).
+  const bool within_tolerance = std::fabs(q.D) <= pr.tol.p;
   if (rest_to_rest) {
     // A rest-to-rest motion takes every duration from its optimum on (it can wait
     // at rest) and no shorter one; the softest profile of duration T is the
     // closed-form optimum stretched in time, x(t) -> x(t k) with k = T_opt / T <= 1:
     // velocity scales by k, acceleration by k², jerk by k³ (paper §III-B.1).
     Candidate c;
-    if (rest_to_rest_candidate(q, c) && c.duration > 0) {
-      if (T < c.duration * (1 - 1e-12)) return Result::ErrorDurationInfeasible;
+    const bool closed_form = rest_to_rest_candidate(q, c) && c.duration > 0;
+    if (closed_form && T < c.duration * (1 - 1e-12)) {
+      if (!within_tolerance) return Result::ErrorDurationInfeasible;
+    } else if (closed_form) {
       const double k = c.duration < T ? c.duration / T : 1.0;
       for (int i = 0; i < c.n; ++i) {
         c.t[i] /= k;
@@ -174,7 +181,7 @@ Result for_duration(const AxisProblem& problem, double duration, Profile& profil
     if (T < -1e-12 * (duration > 1 ? duration : 1)) return Result::ErrorDurationInfeasible;
     T = 0;
   }
-  return detail::profile_for_duration(pr, T, profile);
+  return detail::check_beyond_range(pr, detail::profile_for_duration(pr, T, profile), profile);
 }
 
 }  // namespace

@@ -26,8 +26,14 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
     if (peak < a_e) peak = a_e;
     hold = 0;
     if (peak > a_max) {
+      // Never below a start or end acceleration that lies on a_max within the limit
+      // tolerance: a peak an ulp under a_s would give t[0] = -2e-18, clamped to 0
+      // later, and leave a_s - a_max (4e-13, fuzzing) after the pulse, which a
+      // following cruise of 1000 s turns into a velocity-limit violation.
       peak = a_max;
-      hold = (dv - (2 * a_max * a_max - a_s * a_s - a_e * a_e) / (2 * j)) / a_max;
+      if (peak < a_s) peak = a_s;
+      if (peak < a_e) peak = a_e;
+      hold = (dv - (2 * peak * peak - a_s * a_s - a_e * a_e) / (2 * j)) / peak;
     }
     out.t[0] = (peak - a_s) / j;
     out.t[1] = hold > 0 ? hold : 0;
@@ -42,8 +48,10 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
     if (peak > a_e) peak = a_e;
     hold = 0;
     if (peak < a_min) {
-      peak = a_min;
-      hold = (dv + (2 * a_min * a_min - a_s * a_s - a_e * a_e) / (2 * j)) / a_min;
+      peak = a_min;  // (not above a_s or a_e: see the up-pulse)
+      if (peak > a_s) peak = a_s;
+      if (peak > a_e) peak = a_e;
+      hold = (dv + (2 * peak * peak - a_s * a_s - a_e * a_e) / (2 * j)) / peak;
     }
     out.t[0] = (a_s - peak) / j;
     out.t[1] = hold > 0 ? hold : 0;

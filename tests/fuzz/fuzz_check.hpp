@@ -122,6 +122,13 @@ inline bool in_supported_range(const AxisProblem& p, double duration, bool check
          std::fabs(p.target.velocity) <= 1e6 && std::fabs(p.target.acceleration) <= 1e6 && duration <= 1e4;
 }
 
+/// The limits alone lie beyond the supported range (any start and target).
+inline bool limits_beyond_range(const AxisLimits& l) noexcept {
+  AxisProblem p;
+  p.limits = l;
+  return !in_supported_range(p, 0);
+}
+
 /// ErrorOutOfRange for an input validate() accepted is a clean answer only beyond
 /// the supported range: the problem's values, or the motion, which must then last
 /// longer than 1e4 s. The latter is checked independently of the step-1 code that

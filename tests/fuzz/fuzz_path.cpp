@@ -235,8 +235,16 @@ void run(Bytes& b, const Options& o, int n) {
     return;
   }
   if (r != Result::Finished) {
-    const bool explained =
+    bool explained =
         (r == Result::ErrorPositionUnreachable || r == Result::ErrorInvalidWaypoint) && has_forward_only(in);
+    // Beyond the supported range (limits, or segments longer than 1e4) a clear code
+    // is the contract (docs/reliability.md).
+    if (!explained && (r == Result::ErrorOutOfRange || r == Result::ErrorNoCommonDuration)) {
+      for (const AxisLimits& l : check_limits(in)) explained = explained || limits_beyond_range(l);
+      for (std::size_t k = 1; k < in.positions.size(); ++k) {
+        explained = explained || (in.positions[k] - in.positions[k - 1]).cwiseAbs().maxCoeff() > 1e4;
+      }
+    }
     if (!explained) finding(std::string("valid path answered with ") + to_string(r) + " (" + describe(details) + ")", what);
     return;
   }

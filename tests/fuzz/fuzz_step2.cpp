@@ -69,7 +69,11 @@ void check(Bytes& b, const Options& o, const AxisProblem& p0, bool velocity) {
     // duration move (at p = 1e4 the position tolerance is 1e-4, and a profile 1e-8 s
     // shorter than t_min still lands within it), so only beyond 1e-6 relative.
     const double d = distance_to_edge(ds, T);
-    const bool must_agree = ds.contains(T) ? d > edge_band(T) : d > 1e-6 * (T > 1 ? T : 1);
+    // Beyond the supported range the set and step 2 may disagree near rounding-sized
+    // motions (a position tolerance of 100 at 1e10): a valid profile or a clear code
+    // is the contract there, and the synchronisation answers a refusal with a code.
+    const bool in_range = in_supported_range(p, T);
+    const bool must_agree = in_range && (ds.contains(T) ? d > edge_band(T) : d > 1e-6 * (T > 1 ? T : 1));
     if (must_agree && ds.contains(T) != (r == Result::Finished)) {
       finding(std::string("DurationSet::contains(T) = ") + (ds.contains(T) ? "true" : "false") + " but step 2 gives " +
                   to_string(r) + "; set t_min " + number(ds.t_min) + ", " + std::to_string(ds.n_blocked) +

@@ -275,6 +275,14 @@ void run(Bytes& b, const Options& o, int n) {
         break;
       default: explained = is_input_error(r) && norm_limits_explain(in); break;
     }
+    // Beyond the supported range a clear code is the contract (docs/reliability.md):
+    // the motion cannot be computed within the tolerances, or the common duration
+    // would exceed tolerance::kMaxDuration (the report says so).
+    if (!explained && (r == Result::ErrorOutOfRange || r == Result::ErrorNoCommonDuration ||
+                       r == Result::ErrorDurationInfeasible)) {
+      for (int i = 0; i < in.axes() && !explained; ++i) explained = !in_supported_range(detail::axis_problem(in, i), 0);
+      explained = explained || (r == Result::ErrorNoCommonDuration && details.value > tolerance::kMaxDuration);
+    }
     if (!explained) finding(std::string("valid input answered with ") + to_string(r) + " (" + describe(details) + ")", what);
     if (details.code != r) finding("details carry another code than the result", what);
     if (r != Result::ErrorNoCommonDuration) return;

@@ -9,6 +9,7 @@
 // it beyond it, and ErrorOutOfRange only where the motion really is beyond it.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -90,6 +91,34 @@ TEST(FuzzRegression, DurationSetKeepsItsOrderWhenTMinIsTheProfileDuration) {
   ASSERT_EQ(solve_min_time(p, prof, &ds), Result::Finished);
   EXPECT_EQ(fuzz::duration_set_problem(ds, prof.duration()), "");
   EXPECT_EQ(fuzz::profile_problem(prof, p), "");
+}
+
+
+TEST(FuzzRegression, DiscreteDurationsStayOnTheGridAtLongDurations) {
+  // fuzz_sync: at T = 1567 s and a control period of 1e-6 s, "optimal at T" within
+  // 1e-9 relative (1.5 periods) kept both axes' optima, off the grid.
+  Input<Dynamic> in(2);
+  in.current_position << -1000000000000, -999999999999;
+  in.current_velocity << -94981.519200022871, -3157.1914226261506;
+  in.current_acceleration << 42946.831127292375, 1427.5552550230068;
+  in.target_position << -999626405236.88525, -999987581686.55798;
+  in.target_velocity << 0, 0;
+  in.target_acceleration << 0, 0;
+  in.max_velocity << 240837.46220381121, 8005.4517586273705;
+  in.max_acceleration << 2430903.2991302428, 80803.372170591319;
+  in.max_jerk << 2939.9114556815525, 97.722833971641961;
+  in.min_velocity = Eigen::VectorXd(2);
+  *in.min_velocity << -408669.58968794497, -13584.20179123243;
+  in.min_acceleration = Eigen::VectorXd(2);
+  *in.min_acceleration << -2430903.2991302409, -80803.372170591261;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 9.9999999999999995e-07;
+  Trajectory<Dynamic> t(2);
+  ASSERT_EQ(calculate(in, t), Result::Finished);
+  for (int i = 0; i < 2; ++i) {
+    const double k = t.profile(i).duration() / in.control_period;
+    EXPECT_NEAR(k, std::round(k), 1e-6 + 4e-16 * k) << "axis " << i;
+  }
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -150,7 +151,10 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   }
   if (r == Result::ErrorNoCommonDuration) {
     // Only forward-only axes have bounded sets; the scan must agree that nothing is common.
-    if (!discrete && std::isfinite(reference_common_duration(in, sets, synced))) {
+    // (Or the common duration exceeds tolerance::kMaxDuration, to which no axis is
+    // stretched: calculate() reports that as ErrorNoCommonDuration too.)
+    const double Tc = discrete ? 0.0 : reference_common_duration(in, sets, synced);
+    if (!discrete && std::isfinite(Tc) && !(Tc > tolerance::kMaxDuration * (1 - 1e-9))) {
       return fail("no common duration reported, the scan finds " + std::to_string(reference_common_duration(in, sets, synced)));
     }
     v.kind = SyncVerdict::NoCommonDuration;
@@ -210,7 +214,12 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   if (discrete) {
     // T* is a multiple of the period, every axis accepts it, and no smaller multiple works.
     const double dt = in.control_period;
-    if (std::fabs(T / dt - std::round(T / dt)) > 1e-6) return fail("T* is not a multiple of the control period");
+    // (T / dt rounds by an ulp of itself: 2e-6 periods at T / dt = 1e10.)
+    if (std::fabs(T / dt - std::round(T / dt)) > 1e-6 + 4e-16 * (T / dt)) {
+      char text[160];
+      std::snprintf(text, sizeof text, "T* = %.17g is not a multiple of the control period %.17g", T, dt);
+      return fail(text);
+    }
     const double Tc = reference_common_duration(in, sets, synced);
     for (double k = std::ceil(Tc / dt - 1e-9); k * dt < T - 0.5 * dt; k += 1) {
       bool all = true;

@@ -184,6 +184,15 @@ template <int N>
     if (traj.axes() != n) traj.resize(n);
   }
   const bool discrete = in.duration_discretization == DurationDiscretization::Discrete;
+  // A profile of duration d is taken as lasting T within 1e-9 relative, but never
+  // within more than 1e-7 of a control period when durations are discrete: at
+  // T = 1567 s and a period of 1e-6 s, 1e-9 T is 1.5 periods, and an optimum kept
+  // for T left the trajectory off the grid (fuzzing).
+  auto lasts = [&](double d, double T) noexcept {
+    const double rel = 1e-9 * (T > 1 ? T : 1);
+    const double tol = discrete && 1e-7 * in.control_period < rel ? 1e-7 * in.control_period : rel;
+    return std::fabs(T - d) <= tol;
+  };
 
   // Phase synchronisation: one motion along the line.
   bool norm_per_axis = false;
@@ -207,7 +216,7 @@ template <int N>
         return fail(Result::ErrorNoCommonDuration, Field::Duration, -1, T);
       }
       if (!detail::accepts(set, line.duration(), T) ||
-          (std::fabs(T - line.duration()) > 1e-9 * (T > 1 ? T : 1) &&
+          (!lasts(line.duration(), T) &&
            solve_for_duration(lp.line, T, line) != Result::Finished)) {
         return fail(Result::ErrorNoSolution, Field::None, -1, T);
       }
@@ -256,7 +265,7 @@ template <int N>
   // A profile of exactly Ti for axis i (its optimum when Ti is its own minimum).
   auto solve_at = [&](int i, double Ti) noexcept {
     Profile& prof = Access::profile(traj, i);
-    if (std::fabs(Ti - Access::min_durations(traj)[i]) <= 1e-9 * (Ti > 1 ? Ti : 1)) {
+    if (lasts(Access::min_durations(traj)[i], Ti)) {
       return solve_optimal(i, prof, nullptr);
     }
     const AxisProblem ap = problem_of(i);
@@ -315,6 +324,7 @@ template <int N>
         if (!std::isfinite(Ti) || Ti > tolerance::kMaxDuration) {  // (beyond it step 2 refuses: docs/errors.md)
           return fail(Result::ErrorDurationInfeasible, Field::MinimumDuration, i, in.minimum_duration);
         }
+        if (r == Result::ErrorOutOfRange) return fail(r, Field::TargetPosition, i, in.target_position[i]);
         if (r != Result::Finished) return fail(Result::ErrorNoSolution, Field::Duration, i, Ti);
       }
       duration = std::fmax(duration, prof.duration());
@@ -351,11 +361,15 @@ template <int N>
     int refused = -1;
     for (int i = 0; i < n && refused < 0; ++i) {
       if (!detail::synchronised(in, i)) continue;
-      if (std::fabs(T - Access::profile(traj, i).duration()) <= 1e-9 * (T > 1 ? T : 1)) continue;  // optimal at T
+      if (lasts(Access::profile(traj, i).duration(), T)) continue;  // optimal at T
       // No axis is stretched beyond the longest supported duration (an axis whose own
       // optimum is longer still gets it, unsynchronised or alone).
       if (T > tolerance::kMaxDuration) return fail(Result::ErrorNoCommonDuration, Field::Duration, i, T);
-      if (solve_at(i, T) != Result::Finished) refused = i;
+      const Result ri = solve_at(i, T);
+      // Beyond the supported range step 2 may find that it cannot compute the
+      // stretched motion within the tolerances: that is the answer, not a refusal.
+      if (ri == Result::ErrorOutOfRange) return fail(ri, Field::TargetPosition, i, in.target_position[i]);
+      if (ri != Result::Finished) refused = i;
     }
     if (refused < 0) {
       Access::finish(traj, std::fmax(T, longest), applied, norm_per_axis);
