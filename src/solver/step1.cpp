@@ -103,6 +103,22 @@ void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSe
 
 namespace detail {
 namespace {
+// Step 1 found no profile. The problem's values may all lie in the supported
+// range while its motion does not: a start far outside the limits with a_min =
+// -1e-3 must travel for more than 1e4 s before it can turn (fuzzing). Whether a
+// motion within 1e4 s exists is decided by step 2 at 1e4, 5e3, ..., 10 s (a
+// feasible set is [t_min, inf) minus at most two blocked intervals, so one of
+// these hits it when t_min is well below 1e4): none means ErrorOutOfRange.
+Result step1_failure(const Prepared& pr, double duration) noexcept {
+  const Result r = fallback_failure(pr, duration);
+  if (r != Result::ErrorNoSolution) return r;
+  Profile scratch;
+  for (double T = 1e4; T >= 10; T *= 0.5) {
+    if (profile_for_duration(pr, T, scratch) == Result::Finished) return Result::ErrorNoSolution;
+  }
+  return Result::ErrorOutOfRange;
+}
+
 Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationSet* durations) noexcept {
   const detail::Problem1& q = pr.q;
   // (Not for a displacement within the position tolerance: the enumeration returns
@@ -147,11 +163,11 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
     if (!detail::position_reachable(pr)) return Result::ErrorPositionUnreachable;
     ++detail::stats().safety_net;
     double T;
-    if (!detail::safety_net_duration(pr, T)) return detail::fallback_failure(pr, 0.0);
+    if (!detail::safety_net_duration(pr, T)) return detail::step1_failure(pr, 0.0);
     Profile found;  // (aside: a failure leaves the caller's profile untouched)
     const Result r2 = detail::profile_for_duration(pr, T, found);
     // (ErrorOutOfRange passes through: the blend could not be computed accurately.)
-    if (r2 != Result::Finished) return r2 == Result::ErrorOutOfRange ? r2 : detail::fallback_failure(pr, T);
+    if (r2 != Result::Finished) return r2 == Result::ErrorOutOfRange ? r2 : detail::step1_failure(pr, T);
     profile = found;
     if (durations) {
       *durations = DurationSet{};

@@ -12,6 +12,13 @@
 
 namespace softmotion::detail {
 
+namespace {
+// A start or end acceleration this far (relative) beyond its limit lies on it
+// within rounding (the brake's snapped end states); farther out it is a caller's
+// state beyond the limit, which the pulse must not hold.
+constexpr double kOnLimit = 1e-9;
+}  // namespace
+
 void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double a_max, double a_min, double j,
                           Pulse& out) noexcept {
   const double dv = v_e - v_s;
@@ -26,13 +33,14 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
     if (peak < a_e) peak = a_e;
     hold = 0;
     if (peak > a_max) {
-      // Never below a start or end acceleration that lies on a_max within the limit
-      // tolerance: a peak an ulp under a_s would give t[0] = -2e-18, clamped to 0
-      // later, and leave a_s - a_max (4e-13, fuzzing) after the pulse, which a
-      // following cruise of 1000 s turns into a velocity-limit violation.
+      // Never below a start or end acceleration that lies on a_max within rounding:
+      // a peak an ulp under a_s gave t[0] = -2e-18, clamped to 0 later, and left
+      // a_s - a_max (4e-13, fuzzing) after the pulse, which a following cruise of
+      // 1000 s turned into a velocity-limit violation.
       peak = a_max;
-      if (peak < a_s) peak = a_s;
-      if (peak < a_e) peak = a_e;
+      const double on_limit = a_max + kOnLimit * (a_max > 1 ? a_max : 1);
+      if (peak < a_s && a_s <= on_limit) peak = a_s;
+      if (peak < a_e && a_e <= on_limit) peak = a_e;
       hold = (dv - (2 * peak * peak - a_s * a_s - a_e * a_e) / (2 * j)) / peak;
     }
     out.t[0] = (peak - a_s) / j;
@@ -48,9 +56,10 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
     if (peak > a_e) peak = a_e;
     hold = 0;
     if (peak < a_min) {
-      peak = a_min;  // (not above a_s or a_e: see the up-pulse)
-      if (peak > a_s) peak = a_s;
-      if (peak > a_e) peak = a_e;
+      peak = a_min;  // (not above a_s or a_e on the limit: see the up-pulse)
+      const double on_limit = a_min - kOnLimit * (-a_min > 1 ? -a_min : 1);
+      if (peak > a_s && a_s >= on_limit) peak = a_s;
+      if (peak > a_e && a_e >= on_limit) peak = a_e;
       hold = (dv + (2 * peak * peak - a_s * a_s - a_e * a_e) / (2 * j)) / peak;
     }
     out.t[0] = (a_s - peak) / j;
