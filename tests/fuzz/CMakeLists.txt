@@ -36,6 +36,7 @@ softmotion_add_fuzzer(fuzz_step1)
 softmotion_add_fuzzer(fuzz_step2)
 softmotion_add_fuzzer(fuzz_sync)
 softmotion_add_fuzzer(fuzz_path)
+softmotion_add_fuzzer(fuzz_pose)
 
 # The CLI's parsing, calculation and answer layers (not its main()).
 find_package(nlohmann_json 3 CONFIG QUIET)

@@ -3,10 +3,11 @@
 
     python3 tests/fuzz/make_corpus.py        # rewrites tests/fuzz/corpus/<harness>/
 
-The byte harnesses (fuzz_step1, fuzz_step2, fuzz_sync, fuzz_path) decode their
+The byte harnesses (fuzz_step1, fuzz_step2, fuzz_sync, fuzz_path, fuzz_pose) decode their
 input with tests/fuzz/fuzz_input.hpp: the first byte is the mode (bit 0: exotic
 values allowed; step1/step2 bit 1: velocity interface; sync/path: the axis count
-and bit 7: a fixed N), then one selector byte per choice. Their seeds are the
+and bit 7: a fixed N; pose: (mode >> 1) % 5 the kind of problem), then one selector
+byte per choice. Their seeds are the
 all-zero input (the most ordinary problem of each kind), one input per mode with
 every selector at a fixed value, and fixed-seed pseudo-random inputs of 24 to 160
 bytes: libFuzzer mutates from there. fuzz_cli_json gets hand-written problem lines
@@ -110,12 +111,20 @@ def main():
         "fuzz_step2": [0, 1, 2, 3],
         "fuzz_sync": [0, 2, 4, 0x84, 0x8A, 11],  # 2, 3, 4 axes, fixed 3 and 6 axes, exotic 7 axes
         "fuzz_path": [0, 2, 4, 0x84, 10, 3],     # 1, 2, 3 axes, fixed 3, 6 axes, exotic
+        # (mode >> 1) % 5: rest to rest, any twist, velocity control, online, pose path;
+        # then the same exotic. Last, so that the seeds above stay as they were.
+        "fuzz_pose": [0, 2, 4, 6, 8, 1, 3, 5, 7, 9],
     }
     for name, modes in harnesses.items():
         d = os.path.join(ROOT, name)
         shutil.rmtree(d, ignore_errors=True)
         os.makedirs(d)
-        for k, s in enumerate(byte_seeds(name, modes, rng)):
+        seeds = byte_seeds(name, modes, rng)
+        if name == "fuzz_pose":  # longer inputs: a pose problem reads 100-300 selectors
+            for _ in range(40):
+                n = rng.randint(64, 320)
+                seeds.append(bytes([rng.choice(modes)]) + bytes(rng.randrange(256) for _ in range(n)))
+        for k, s in enumerate(seeds):
             with open(os.path.join(d, "seed_%02d" % k), "wb") as f:
                 f.write(s)
     d = os.path.join(ROOT, "fuzz_cli_json")

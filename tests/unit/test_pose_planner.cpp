@@ -311,5 +311,88 @@ TEST(PosePlannerTest, BadInputsNameTheirField) {
   EXPECT_TRUE(PoseNear(t.at_time(t.duration()).pose, in.target_pose, 1e-8, 1e-8));
 }
 
+
+// Fuzzing findings (tests/fuzz/fuzz_pose.cpp); inputs as the harness printed them (%.17g).
+
+TEST(PosePlannerRegression, NoMotionUnderPhaseWithAMinimumDurationStaysAtRest) {
+  // No line for Phase to follow: six position-controlled axes lasting 1 ms without moving
+  // got tiny motions at full jerk, |dα/dt| = 0.6 √3 above the 0.6 limit.
+  PoseInput in;
+  in.current_pose.orientation = Eigen::Quaterniond(-1.0000001000000001, -0.0, -0.0, -0.0);
+  in.target_pose.orientation = in.current_pose.orientation;
+  in.limits.max_linear_velocity.setConstant(0.10000000000000001);
+  in.limits.max_linear_acceleration.setConstant(0.10000000000000001);
+  in.limits.max_linear_jerk.setConstant(0.10000000000000001);
+  in.limits.max_angular_velocity = 0.10000000000000001;
+  in.limits.max_angular_acceleration = 0.20000000000000001;
+  in.limits.max_angular_jerk = 0.60000000000000009;
+  in.synchronization = PoseSynchronization::Phase;
+  in.minimum_duration = 0.001;
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished) << describe_pose_input(in);
+  EXPECT_GE(t.duration(), 0.001);
+  EXPECT_TRUE(WithinLimits(sample_maxima(t, 200), in.limits, 1e-12)) << describe_pose_input(in);
+  for (int k = 0; k <= 10; ++k) {
+    const PoseState s = t.at_time(t.duration() * k / 10);
+    EXPECT_EQ(s.pose.position, Eigen::Vector3d::Zero());
+    EXPECT_EQ(s.twist.angular, Eigen::Vector3d::Zero());
+    EXPECT_EQ(s.twist_jerk.angular, Eigen::Vector3d::Zero());
+  }
+}
+
+TEST(PosePlannerRegression, LimitsBelowTheSmallestSupportedAreRejectedWithTheirField) {
+  // An angular jerk limit of 4.9e-324 passed validation; its rotation-vector budget is 0
+  // and plan_pose_path answered ErrorInvalidLimit for chart axis "max_velocity[3]".
+  PoseInput in = paper_move(1.0);
+  in.limits.max_angular_jerk = 4.9406564584124654e-324;
+  PoseTrajectory t;
+  Validation v;
+  EXPECT_EQ(plan_pose(in, t, &v), Result::ErrorOutOfRange) << describe_pose_input(in);
+  EXPECT_EQ(v.field, Field::AngularMaxJerk);
+  EXPECT_NE(describe(v).find("angular_limits.max_jerk"), std::string::npos) << describe(v);
+  PosePathInput path;
+  path.limits = in.limits;
+  path.poses = {in.current_pose, in.target_pose};
+  PosePathTrajectory pt;
+  EXPECT_EQ(plan_pose_path(path, pt, &v), Result::ErrorOutOfRange);
+  EXPECT_EQ(v.field, Field::AngularMaxJerk);
+  in = paper_move(1.0);
+  in.limits.max_linear_jerk[1] = 1e-300;
+  EXPECT_EQ(plan_pose(in, t, &v), Result::ErrorOutOfRange);
+  EXPECT_EQ(v.field, Field::LinearMaxJerk);  // not the 1-D solver's max_jerk
+  EXPECT_EQ(v.axis, 1);
+}
+
+TEST(PosePlannerRegression, NearlyParallelStartAndTargetRatesKeepTheStartTwist) {
+  // ω and the target ω 1e-5 rad apart: the chart basis along their bisectors was 1e-11
+  // from orthonormal, and the trajectory started at ω off by 1.4e-9 (of 150 rad/s).
+  const double inf = std::numeric_limits<double>::infinity();
+  PoseInput in;
+  in.current_pose.position << 1.0000000000000001e-15, 1.0000000000000001e-15, 1.0000000000000001e-15;
+  in.current_pose.orientation =
+      Eigen::Quaterniond(-0.37175519938283541, -0.51167713527169112, -0.45529080019364482, -0.62665402594338637);
+  in.current_twist.angular << 0, 150.71318589057464, 0;
+  in.current_twist_rate.angular << 0, 150.71318589057464, 0;
+  in.target_pose.position << 1.0000000000000001e-15, 1584.893192461114, 1.0000000000000001e-15;
+  in.target_pose.orientation =
+      Eigen::Quaterniond(-0.37174810880979131, -0.51166737593514755, -0.45529658971431425, -0.62666199453496407);
+  in.target_twist.angular << 0, 150.71318589057464, 0;
+  in.target_twist_rate.angular << 0, 0.58643262992441492, 0;
+  in.limits.max_linear_velocity.setConstant(inf);
+  in.limits.max_linear_acceleration.setConstant(inf);
+  in.limits.max_linear_jerk.setConstant(inf);
+  in.limits.linear_norm_limits = NormLimits{251.18864315095772, 251.18864315095772, 15848.931924611108};
+  in.limits.max_angular_velocity = 251.18864315095772;
+  in.limits.max_angular_acceleration = 251.18864315095772;
+  in.limits.max_angular_jerk = 15848.931924611108;
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished) << describe_pose_input(in);
+  const PoseState s0 = t.at_time(0);
+  EXPECT_LT((s0.twist.angular - in.current_twist.angular).norm(), 1e-13 * 150) << describe_pose_input(in);
+  EXPECT_LT((s0.twist_rate.angular - in.current_twist_rate.angular).norm(), 1e-13 * 150) << describe_pose_input(in);
+  const Eigen::Matrix3d B = t.chart().rotation_basis;
+  EXPECT_LT((B.transpose() * B - Eigen::Matrix3d::Identity()).norm(), 1e-15);
+}
+
 }  // namespace
 }  // namespace softmotion::testing

@@ -57,7 +57,11 @@ inline Eigen::Matrix3d motion_basis(const Eigen::Vector3d& x, const Eigen::Vecto
     return b;
   }
   b.col(0) = s.normalized();
-  b.col(1) = d.normalized();
+  // s·d = |x̂|² - |ŷ|² is zero only in exact arithmetic: the rounding of x̂ and ŷ
+  // (~1e-16) divided by |s||d| leaves the columns 1e-16/|x̂ - ŷ| from orthogonal, and
+  // B Bᵀ ≠ I then moves the start twist the chart reproduces (fuzz_pose: ω and a target
+  // ω 1e-5 rad apart gave a start ω off by 1.4e-9 of 150 rad/s). Remove the e1 part.
+  b.col(1) = (d - d.dot(b.col(0)) * b.col(0)).normalized();
   b.col(2) = b.col(0).cross(b.col(1));
   return b;
 }

@@ -20,6 +20,8 @@ namespace softmotion {
 struct PosePathInput {
   /// P0 (the start, at rest) ... Pn (the end, at rest); at least two poses.
   std::vector<Pose> poses;
+  /// Linear and angular limits, checked as validate(PoseInput) checks them; they hold
+  /// at every instant of the path.
   PoseLimits limits;
   /// Largest allowed closest approach of the path to each via pose, measured in the
   /// 6-D chart (x, y, z [m], r [rad]): the transitions cut the corners there.
@@ -35,6 +37,7 @@ struct PosePathInput {
 /// norms hold whatever the six coordinates do; docs/math/pose.md §7).
 class PosePathTrajectory {
  public:
+  /// Duration of the whole motion [s] (0 before a successful plan_pose_path).
   [[nodiscard]] double duration() const noexcept { return path_.duration(); }
   /// State at `t` [s] (at rest before 0 and after the end).
   [[nodiscard]] PoseState at_time(double t) const noexcept {
@@ -51,8 +54,10 @@ class PosePathTrajectory {
   /// Bounds on |ω|, |α|, |dα/dt| over the whole path (within the limits).
   [[nodiscard]] const AngularBounds& angular_bounds() const noexcept { return bounds_; }
 
-  /// Building (the planner's; not needed by users).
+  /// Building (the planner's; not needed by users): the path layer's trajectory to fill.
   PathTrajectory<6>& mutable_path() noexcept { return path_; }
+  /// Building (the planner's; not needed by users): store the chart, the chart
+  /// coordinates of the input poses and the angular bounds. Allocates (moves `waypoints`).
   void set(const PoseChart& chart, std::vector<Vector<6>> waypoints, const AngularBounds& bounds) {
     chart_ = chart;
     waypoints_ = std::move(waypoints);

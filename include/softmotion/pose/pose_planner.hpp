@@ -136,8 +136,14 @@ inline void fixed_axis_problem(const PoseInput& in, PosePlanInfo& info, Input<6>
   for (int i = 3; i < 6; ++i) {
     set_axis_limits(six, i, l.max_angular_velocity, l.max_angular_acceleration, l.max_angular_jerk);
   }
-  six.synchronization =
-      in.synchronization == PoseSynchronization::Phase ? Synchronization::Phase : Synchronization::Time;
+  // Nothing to do (no translation, no rotation) is planned as Time whatever was asked:
+  // there is no line for Phase to follow, and calculate() would then synchronise six
+  // position-controlled axes that must last minimum_duration without moving, each of
+  // which may get a tiny motion at full jerk within the end tolerance — the three
+  // rotation axes together √3 × max_angular_jerk (fuzz_pose). Under Time the idle axes
+  // are held exactly at rest (hold_idle_axes). The motion is the same: none.
+  const bool phase = in.synchronization == PoseSynchronization::Phase && (length > 0 || theta > 0);
+  six.synchronization = phase ? Synchronization::Phase : Synchronization::Time;
   six.minimum_duration = in.minimum_duration;
   hold_idle_axes(six);
 }

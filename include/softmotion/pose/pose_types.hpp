@@ -82,13 +82,21 @@ enum class PoseMethod : int {
 /// `target_twist_rate`; `target_pose` is ignored. The current state may be any
 /// pose, twist and twist rate.
 struct PoseInput {
+  /// Start pose (world frame). Its quaternion must be unit within
+  /// tolerance::kQuaternionNorm (else ErrorNonUnitQuaternion); it is normalised
+  /// before planning, and q and -q plan the same motion.
   Pose current_pose;
   Twist current_twist;        ///< [m/s, rad/s] world frame
   Twist current_twist_rate;   ///< [m/s², rad/s²] world frame
+  /// Target pose (world frame; position control only — ignored, not even validated,
+  /// under velocity control). Unit quaternion as for `current_pose`; the rotation
+  /// goes the short way round (angle in [0, π]).
   Pose target_pose;
   Twist target_twist;         ///< [m/s, rad/s] world frame
   Twist target_twist_rate;    ///< [m/s², rad/s²] world frame
-  PoseLimits limits;
+  PoseLimits limits;  ///< linear and angular limits (see PoseLimits for what `validate` requires)
+  /// Position: reach `target_pose` with the target twist and rate; Velocity: reach the
+  /// target twist and rate, the pose free. Other values: ErrorInvalidOption.
   ControlInterface control_interface = ControlInterface::Position;
   PoseSynchronization synchronization = PoseSynchronization::Time;  ///< used by rest-to-rest moves
   double minimum_duration = 0.0;  ///< [s] the motion lasts at least this
@@ -96,7 +104,7 @@ struct PoseInput {
 
 /// Pose, twist, twist rate and twist jerk at one instant, all in the world frame.
 struct PoseState {
-  Pose pose;
+  Pose pose;         ///< [m] position and unit orientation quaternion (world_T_tool)
   Twist twist;       ///< [m/s, rad/s]
   Twist twist_rate;  ///< [m/s², rad/s²]
   Twist twist_jerk;  ///< [m/s³, rad/s³]

@@ -38,12 +38,17 @@ inline Validation check_quaternion(const Eigen::Quaterniond& q, Field field) noe
   return Validation{};
 }
 
-/// A limit that must be finite and > 0.
+/// A limit that must be finite and > 0, within [kMinLimit, kMaxMagnitude].
 inline Validation check_limit(double x, Field field, int axis = -1) noexcept {
   if (std::isnan(x) || (std::isinf(x) && x < 0)) return Validation{Result::ErrorNotFinite, field, axis, x, 0.0};
   if (!(x > 0)) return Validation{Result::ErrorInvalidLimit, field, axis, x, 0.0};
   if (std::isinf(x)) return Validation{Result::ErrorNotFinite, field, axis, x, 0.0};
   if (x > tolerance::kMaxMagnitude) return Validation{Result::ErrorOutOfRange, field, axis, x, tolerance::kMaxMagnitude};
+  // Below kMinLimit, as the 1-D layer rejects it (validate(AxisLimits)): fuzz_pose found
+  // an angular jerk limit of 4.9e-324 accepted here, whose rotation-vector budget is 0,
+  // so the chart problem was invalid and plan_pose_path answered ErrorInvalidLimit naming
+  // a chart axis ("max_velocity[3]") instead of the pose field.
+  if (x < tolerance::kMinLimit) return Validation{Result::ErrorOutOfRange, field, axis, x, tolerance::kMinLimit};
   return Validation{};
 }
 

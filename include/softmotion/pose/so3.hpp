@@ -30,9 +30,12 @@ namespace softmotion::so3 {
 /// The coefficients of J(r) = I + a K + b K² and their first and second
 /// derivatives with respect to s = θ² (docs/derivations/so3_bounds.py).
 struct JacobianCoefficients {
-  double a = 0.5, b = 1.0 / 6.0;          ///< a = (1 - cos θ)/θ², b = (θ - sin θ)/θ³
-  double a_s = 0.0, b_s = 0.0;            ///< da/ds, db/ds
-  double a_ss = 0.0, b_ss = 0.0;          ///< d²a/ds², d²b/ds²
+  double a = 0.5;         ///< a = (1 - cos θ)/θ² (dimensionless; 1/2 at θ = 0)
+  double b = 1.0 / 6.0;   ///< b = (θ - sin θ)/θ³ [1/rad] (1/6 at θ = 0)
+  double a_s = 0.0;       ///< da/ds, s = θ² [rad²]
+  double b_s = 0.0;       ///< db/ds
+  double a_ss = 0.0;      ///< d²a/ds²
+  double b_ss = 0.0;      ///< d²b/ds²
 };
 
 namespace detail {
