@@ -71,7 +71,8 @@ if(_sm_pa10_demos)
     demo_output.cpp
     three_point_path.cpp
     joystick_teleop.cpp
-    retarget.cpp)
+    retarget.cpp
+    pose_move.cpp)
   target_link_libraries(softmotion_pa10_demos PUBLIC softmotion_examples_backend softmotion::softmotion
                         PRIVATE nlohmann_json::nlohmann_json)
   # Fallback location of plot_demo.py (after the env variable and the copy
@@ -85,7 +86,7 @@ if(_sm_pa10_demos)
   endforeach()
   configure_file(plot_demo.py ${CMAKE_CURRENT_BINARY_DIR}/plot_demo.py COPYONLY)
 
-  foreach(_sm_demo pa10_three_point_path pa10_joystick pa10_retarget)
+  foreach(_sm_demo pa10_three_point_path pa10_joystick pa10_retarget pa10_pose_move)
     add_executable(${_sm_demo} ${_sm_demo}.cpp)
     target_link_libraries(${_sm_demo} PRIVATE softmotion_pa10_demos)
     foreach(_sm_opt softmotion_warnings softmotion_sanitizers)

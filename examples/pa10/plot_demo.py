@@ -16,7 +16,9 @@ with <example> the "example" field of summary.json:
   <example>_av_frame.png  each axis's motion in the acceleration-velocity frame,
                           inside its limit box (Fig. 1)
   <example>_path3d.png    planned and simulated 3-D tool path with the markers
-                          (via points, targets)
+                          (via points, targets); when the planned orientation
+                          ends more than 0.5 rad from where it started, the
+                          tool's z and x axes at a few instants
   <example>_tracking.png  planned-minus-simulated tool position and orientation
                           error against time, with the targets
   <example>_joints.png    joint velocities against their limits, and the
@@ -171,6 +173,38 @@ def plot_av_frame(summary, d, path, dpi):
     plt.close(fig)
 
 
+def tool_frames(ax, summary, d, xyz):
+    """When the planned orientation at the end is more than TURN_SHOWN rad from
+    the one at the start (the pose move), draws the planned tool z axis (flange normal) and x
+    axis at a few instants of the motion; returns the arrow tips (3 x n) so the
+    plot's box takes them in. Otherwise draws nothing."""
+    w, x, y, z = (d["ref_q" + c] for c in "wxyz")
+    turn = 2.0 * np.arccos(min(1.0, abs(w[0] * w[-1] + x[0] * x[-1] + y[0] * y[-1] + z[0] * z[-1])))
+    if turn <= TURN_SHOWN:
+        return np.zeros((3, 0))
+    t = d["t"]
+    rows = [int(np.argmin(np.abs(t - s))) for s in np.linspace(0.0, summary["duration_s"], 9)]
+    w, x, y, z = w[rows], x[rows], y[rows], z[rows]
+    # Columns 3 and 1 of the rotation matrix of (w, x, y, z).
+    z_axis = np.stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+    x_axis = np.stack([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)])
+    base = np.stack([d["ref_x"][rows], d["ref_y"][rows], d["ref_z"][rows]])
+    length = 0.3 * max(float((xyz.max(axis=1) - xyz.min(axis=1)).max()), 0.05)
+    tips = []
+    for axis, color, label, scale in ((z_axis, "k", "tool z (flange normal)", 1.0),
+                                      (x_axis, COLORS[4], "tool x", 0.6)):
+        ax.quiver(base[0], base[1], base[2], axis[0], axis[1], axis[2], length=scale * length, color=color,
+                  lw=1.0, arrow_length_ratio=0.2, label="%s, %d instants" % (label, len(rows)))
+        tips.append(base + scale * length * axis)
+    return np.hstack(tips)
+
+
+# Smallest turn of the planned orientation, start to end [rad], for which the
+# 3-D plot draws the tool axes (the joystick session ends where it started and
+# turns by 0.23 rad at most, the pose move by 3).
+TURN_SHOWN = 0.5
+
+
 def plot_path3d(summary, d, path, dpi):
     fig = plt.figure(figsize=(6.4, 5.6))
     ax = fig.add_subplot(projection="3d")
@@ -187,6 +221,7 @@ def plot_path3d(summary, d, path, dpi):
             ax.text(x, y, z, "  " + m["label"], fontsize=8)
     xyz = np.vstack([np.concatenate([d["ref_x"], d["sim_x"]]), np.concatenate([d["ref_y"], d["sim_y"]]),
                      np.concatenate([d["ref_z"], d["sim_z"]])])
+    xyz = np.hstack([xyz, tool_frames(ax, summary, d, xyz)])
     lo, hi = xyz.min(axis=1), xyz.max(axis=1)
     span = max(float((hi - lo).max()), 1e-3)
     mid = 0.5 * (lo + hi)

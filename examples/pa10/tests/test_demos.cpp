@@ -1,6 +1,7 @@
-// The PA10 demos' scenarios, simulated: the three-point path meets its tracking
-// targets, the joystick and re-targeting runs are continuous and within their
-// limits, and the outputs (CSV, summary.json) hold what the summary says.
+// The PA10 demos' scenarios, simulated: the three-point path and the pose move
+// meet their tracking targets, the joystick and re-targeting runs are
+// continuous and within their limits, and the outputs (CSV, summary.json) hold
+// what the summary says.
 // No plots: the tests never need Python.
 #include <algorithm>
 #include <cmath>
@@ -18,8 +19,10 @@
 #include "pa10/demo_runner.hpp"
 #include "pa10/joystick_teleop.hpp"
 #include "pa10/pa10_parameters.hpp"
+#include "pa10/pose_move.hpp"
 #include "pa10/retarget.hpp"
 #include "pa10/three_point_path.hpp"
+#include "softmotion/pose/so3.hpp"
 
 namespace {
 
@@ -191,6 +194,56 @@ TEST(Pa10Demos, RetargetedMotionHasNoJumps) {
   const Eigen::Vector3d last = start + options.targets.back().offset;
   EXPECT_LT((run.cycles.back().reference.pose.position - last).norm(), 1e-12);
   EXPECT_LT((run.cycles.back().measured.position - last).norm(), 1e-4);
+}
+
+TEST(Pa10Demos, PoseMoveTurnsTheToolByTheLargeAngle) {
+  pa10::MujocoPa10 robot;
+  const pa10::PoseMoveOptions options;  // 170° about (−0.8, 0.4, 0.4), (−0.10, 0.20, 0.10) m
+  pa10::DemoScenario scenario = pa10::make_pose_move_scenario(robot, options);
+  const ex::ToolPose start = ex::pa10::tool_pose(scenario.start);
+  const ex::ToolPose target = pa10::pose_move_target(start, options);
+  const pa10::DemoRun run = pa10::run_demo(robot, scenario);
+  report("pose move", run);
+  const pa10::RunSummary& s = run.summary;
+
+  // The plan: the fixed-axis geodesic, set by the rotation: θ/ω_max plus the
+  // jerk-limited ramps, ω_max/α_max + α_max/j_max = 0.5 + 1/3 s.
+  ASSERT_EQ(run.description.axes.size(), 6u);
+  EXPECT_NEAR(metric(run, "rotation_angle_rad"), options.rotation_angle, 1e-12);
+  EXPECT_NEAR(s.duration_s, options.rotation_angle / 0.1 + 0.5 + 1.0 / 3.0, 1e-9);
+  EXPECT_DOUBLE_EQ(metric(run, "rotation_alone_s"), s.duration_s);
+  EXPECT_LT(metric(run, "translation_alone_s"), 0.2 * s.duration_s);
+  // The angular limits on the norms are reached (time-optimal) and kept.
+  EXPECT_NEAR(metric(run, "peak_angular_velocity_rad_s"), 0.1, 1e-9);
+  EXPECT_LE(metric(run, "peak_angular_acceleration_rad_s2"), 0.2 * (1.0 + kRatioSlack));
+  EXPECT_LE(metric(run, "peak_angular_jerk_rad_s3"), 0.6 * (1.0 + kRatioSlack));
+
+  // The measured tool orientation really turned by the angle, about the axis,
+  // and the tool ends at the target pose.
+  const pa10::CycleRecord& first = run.cycles.front();
+  const pa10::CycleRecord& last = run.cycles.back();
+  EXPECT_LT((first.measured.position - start.position).norm(), 1e-9);
+  const Eigen::AngleAxisd turned(last.measured.orientation * first.measured.orientation.conjugate());
+  EXPECT_NEAR(turned.angle(), options.rotation_angle, 1e-3);
+  EXPECT_GT(turned.axis().dot(options.rotation_axis.normalized()), 1.0 - 1e-4);
+  EXPECT_LT(softmotion::so3::angle_between(last.reference.pose.orientation, target.orientation), 1e-12);
+  EXPECT_LT(softmotion::so3::angle_between(last.measured.orientation, target.orientation), 1e-4);
+  EXPECT_LT((last.measured.position - target.position).norm(), 1e-4);
+  // The planned rotation vector ends at angle · axis.
+  EXPECT_LT((last.reference.position.tail<3>() - options.rotation_angle * options.rotation_axis.normalized()).norm(),
+            1e-12);
+  // Halfway in time, the orientation has turned about half way (the profile is symmetric).
+  const pa10::CycleRecord& mid =
+      run.cycles[static_cast<std::size_t>(std::lround(0.5 * s.duration_s / pa10::kControlPeriod))];
+  EXPECT_NEAR(Eigen::AngleAxisd(mid.measured.orientation * first.measured.orientation.conjugate()).angle(),
+              0.5 * options.rotation_angle, 0.01);
+
+  // The targets of the issue: 2 mm, 0.01 rad, joint speeds within the limits.
+  EXPECT_LE(s.max_position_error_m, 2e-3);
+  EXPECT_LE(s.max_orientation_error_rad, 0.01);
+  EXPECT_TRUE(pa10::meets_targets(s));
+  expect_within_limits(s);
+  EXPECT_GT(s.min_singular_value, 0.2);  // clear of the wrist singularity throughout
 }
 
 // A reference with a velocity jump: the continuity figure must show it (so the
