@@ -16,3 +16,9 @@ add_custom_target(docs
   WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
   COMMENT "Doxygen: API reference in ${CMAKE_CURRENT_BINARY_DIR}/html"
   VERBATIM)
+
+# The API reference builds without a Doxygen warning (label docs, default run).
+if(SOFTMOTION_BUILD_TESTS)
+  add_test(NAME docs_doxygen COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target docs)
+  set_tests_properties(docs_doxygen PROPERTIES LABELS docs TIMEOUT 300)
+endif()

@@ -8,12 +8,14 @@ SOFTMOTION_BUILD="${SOFTMOTION_BUILD_DIR:-$SOFTMOTION_ROOT/build/release}"
 
 # Packages: compiler and CMake; Eigen (the library); nlohmann-json (the CLI);
 # GoogleTest, Google Benchmark and GLPK (tests: GLPK solves the independent
-# time-optimality reference); MuJoCo and matplotlib (the simulated PA10 demo).
+# time-optimality reference); MuJoCo and matplotlib (the simulated PA10 demo);
+# Doxygen (the API reference, whose warning-free build is a test).
 SOFTMOTION_PACKAGES=(
   g++ cmake make pkg-config
   libeigen3-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libglpk-dev
   libmujoco-dev
+  doxygen
 )
 
 softmotion_missing_packages() {
