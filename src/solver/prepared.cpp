@@ -106,9 +106,35 @@ Result fallback_failure(const Prepared& pr, double duration) noexcept {
   return beyond_supported_range(pr, duration) ? Result::ErrorOutOfRange : Result::ErrorNoSolution;
 }
 
+namespace {
+// The limits on the stored states after the brake, at phase ends and at the
+// velocity extremum inside a phase, with the excess the tests allow (kLimit)
+// plus the rounding carried on (kTravelRelative of the changes so far).
+bool holds_limits(const Prepared& pr, const Profile& profile) noexcept {
+  const Problem1& q = pr.q;
+  double dv = 0, da = 0;
+  for (int k = profile.brake_phase_count(); k < profile.phase_count(); ++k) {
+    const State& s = profile.phase_start_state(k);
+    const State& e = profile.phase_start_state(k + 1);
+    const double j = profile.phase(k).jerk;
+    dv += std::fabs(e.velocity - s.velocity);
+    da += std::fabs(e.acceleration - s.acceleration);
+    const double tv = 2 * pr.tol.v_limit + tolerance::kTravelRelative * (dv + da * profile.phase(k).duration);
+    const double ta = 2 * pr.tol.a_limit + tolerance::kTravelRelative * da;
+    auto bad_v = [&](double v) { return v > q.v_max + tv || v < q.v_min - tv; };
+    if (bad_v(e.velocity) || e.acceleration > q.a_max + ta || e.acceleration < q.a_min - ta) return false;
+    if (j != 0 && s.acceleration != 0 && (s.acceleration < 0) != (j < 0) &&
+        -s.acceleration / j < profile.phase(k).duration && bad_v(s.velocity - 0.5 * s.acceleration * s.acceleration / j)) {
+      return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
 Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile) noexcept {
   if (r != Result::Finished || !beyond_supported_range(pr, profile.duration())) return r;
-  return reaches_target(pr, profile) ? r : Result::ErrorOutOfRange;
+  return reaches_target(pr, profile) && holds_limits(pr, profile) ? r : Result::ErrorOutOfRange;
 }
 
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept {

@@ -60,7 +60,8 @@ bool beyond_supported_range(const Prepared& pr, double duration) noexcept;
 /// forms' candidates, checked in their own relative arithmetic, may differ from the
 /// profile's stored states (fuzzing: a start at 2.4e8 against v_min = -1 ended 1e6
 /// off its target), so the stored states are checked and ErrorOutOfRange replaces
-/// a profile that misses. Inside the range `r` passes unchanged (no cost).
+/// a profile that misses it or breaks a limit. Inside the range `r` passes
+/// unchanged (no cost).
 Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile) noexcept;
 
 /// Profile = brake phases followed by the candidate's phases.

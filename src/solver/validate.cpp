@@ -29,8 +29,12 @@ Validation check_state(const State& s, Field position, int axis) noexcept {
 }
 
 Validation check_target_kinematics(double vf, double af, const AxisLimits& l, int axis) noexcept {
-  const double tv = tolerance::scaled(tolerance::kLimit, std::fmax(l.max_velocity, -l.min_velocity));
-  const double ta = tolerance::scaled(tolerance::kLimit, std::fmax(l.max_acceleration, -l.min_acceleration));
+  // The excess the solver itself accepts (kLimitSolver), not the tests' kLimit: a
+  // target it would have to exceed a limit by more to reach is refused here rather
+  // than answered with a failure (the long sweeps: a forward-only axis arriving at
+  // v = 0 with a = 1.6e-6, which needs a 1.1e-12 dip below v_min = 0).
+  const double tv = tolerance::scaled(tolerance::kLimitSolver, std::fmax(l.max_velocity, -l.min_velocity));
+  const double ta = tolerance::scaled(tolerance::kLimitSolver, std::fmax(l.max_acceleration, -l.min_acceleration));
   if (vf > l.max_velocity + tv) return Validation{Result::ErrorTargetOutsideLimits, Field::TargetVelocity, axis, vf, l.max_velocity};
   if (vf < l.min_velocity - tv) return Validation{Result::ErrorTargetOutsideLimits, Field::TargetVelocity, axis, vf, l.min_velocity};
   if (af > l.max_acceleration + ta) {

@@ -282,6 +282,8 @@ void run(Bytes& b, const Options& o, int n) {
                        r == Result::ErrorDurationInfeasible)) {
       for (int i = 0; i < in.axes() && !explained; ++i) explained = !in_supported_range(detail::axis_problem(in, i), 0);
       explained = explained || (r == Result::ErrorNoCommonDuration && details.value > tolerance::kMaxDuration);
+      // A minimum duration beyond 1e4 s is a motion beyond the supported range too.
+      explained = explained || (r == Result::ErrorOutOfRange && in.minimum_duration > 1e4);
     }
     if (!explained) finding(std::string("valid input answered with ") + to_string(r) + " (" + describe(details) + ")", what);
     if (details.code != r) finding("details carry another code than the result", what);

@@ -121,5 +121,45 @@ TEST(FuzzRegression, DiscreteDurationsStayOnTheGridAtLongDurations) {
   }
 }
 
+
+TEST(SweepRegression, NoneModeStepsPastTheEdgeOfABlockedInterval) {
+  // Long sweep (7 axes, seed 20261273516739, case 1082616): with None and a minimum
+  // duration inside a velocity axis's blocked interval, step 2 refused the interval's
+  // upper edge (8.7752 s) by rounding, and calculate() answered ErrorNoSolution.
+  const double rows[7][11] = {{-3.584390986492938,-2.8938812060467551,-1.5049636269936995,-3.584390986492938,0.10363527861045929,-0.6470010813880086,0.53712845047307067,-1.1778347806353886,1.63052531348608,-0.81565267786352613,1.781803285653611},
+      {0.88261285317206806,-0.76233184515763541,-2.8928238833381124,-3.8555211548216661,0.57208496831757838,1.0980127461622551,1.9817200167889988,0,1.8885948505102368,-1.9627744491802608,1.3124554176000389},
+      {-3.7024861124762518,1.0157122075962643,1.6684268895648424,1.9765259097904639,-0.31608647940192613,0.046001463546666788,1.0281343058150081,-0.92466431075488831,0.86087050967340151,-1.4914819479575496,1.2795521667446148},
+      {0.092185614563850216,-2.137622099006399,-0.55038843038310636,0.092185614563850216,0.096840328578909118,0.17332825326945556,0.66673115243587855,-0.66673115243587855,1.1341044299284659,-1.1341044299284659,1.6664959246111801},
+      {-0.16860783498417575,-2.8544190940513552,-2.6003185655493786,-0.16860783498417575,-1.4006556672018877,0.67796082727134943,1.6283373747423768,-1.6283373747423768,0.82125249183801252,-0.82125249183801252,1.3260478274419663},
+      {3.1992627200490338,1.8192205971617037,3.1491625406475592,3.6239044793690578,0,0,1.6830319130073366,-1.6830319130073366,1.9994358627677424,-1.9994358627677424,1.6254496419900395},
+      {-2.8546949691001782,-2.9411582007351234,2.4189296483079872,-2.1792944142651969,-0.52638007342226023,0.32778419930534231,1.2501754155237224,-1.2501754155237224,1.1085748814995755,-1.1085748814995755,0.51589381843485649}};
+  Input<7> in;
+  in.min_velocity = Eigen::Matrix<double, 7, 1>();
+  in.min_acceleration = Eigen::Matrix<double, 7, 1>();
+  in.per_axis_control_interface.emplace();
+  in.per_axis_control_interface->fill(ControlInterface::Position);
+  for (int i = 0; i < 7; ++i) {
+    const double* r = rows[i];
+    in.current_position[i] = r[0];
+    in.current_velocity[i] = r[1];
+    in.current_acceleration[i] = r[2];
+    in.target_position[i] = r[3];
+    in.target_velocity[i] = r[4];
+    in.target_acceleration[i] = r[5];
+    in.max_velocity[i] = r[6];
+    (*in.min_velocity)[i] = r[7];
+    in.max_acceleration[i] = r[8];
+    (*in.min_acceleration)[i] = r[9];
+    in.max_jerk[i] = r[10];
+  }
+  for (int i : {0, 3, 4}) (*in.per_axis_control_interface)[static_cast<std::size_t>(i)] = ControlInterface::Velocity;
+  in.synchronization = Synchronization::None;
+  in.minimum_duration = 7.311095;
+  Trajectory<7> t;
+  Validation v;
+  ASSERT_EQ(calculate(in, t, &v), Result::Finished) << describe(v);
+  for (int i = 0; i < 7; ++i) EXPECT_GE(t.profile(i).duration(), in.minimum_duration * (1 - 1e-12)) << "axis " << i;
+}
+
 }  // namespace
 }  // namespace softmotion

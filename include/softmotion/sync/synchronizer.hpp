@@ -321,6 +321,14 @@ template <int N>
           Ti = set.next_feasible(in.minimum_duration);
           r = std::isfinite(Ti) ? solve_at(i, Ti) : Result::ErrorDurationInfeasible;
         }
+        // next_feasible() returns the upper edge of a blocked interval, where step 2
+        // may refuse by rounding (the long sweeps: a velocity axis braking from
+        // outside its limits, edge 8.7752 s); step just past it, as the time
+        // synchronisation below does.
+        for (int bump = 0; bump < 4 && r == Result::ErrorDurationInfeasible && std::isfinite(Ti); ++bump) {
+          Ti = Ti * (1 + 1e-9) + 1e-12;
+          r = solve_at(i, Ti);
+        }
         if (!std::isfinite(Ti) || Ti > tolerance::kMaxDuration) {  // (beyond it step 2 refuses: docs/errors.md)
           return fail(Result::ErrorDurationInfeasible, Field::MinimumDuration, i, in.minimum_duration);
         }
