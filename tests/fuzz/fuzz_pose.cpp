@@ -559,9 +559,24 @@ void check_trajectory(const PoseInput& in, const PoseTrajectory& t, const std::s
     const double aa = std::fmax(l.max_angular_acceleration, in.current_twist_rate.angular.norm());
     // α = R J r̈ + R H[ṙ, ṙ]: an error δ in ṙ moves α by up to 2 c1 |ṙ| δ.
     const double ta = tolerance::scaled(tolerance::kAcceleration, aa) * 3 + 2 * 0.32 * 1.6 * wv * tw;
-    if ((e.twist.angular - in.target_twist.angular).norm() > tw) {
+    // ω = R J(r) ṙ also moves with the end error δr of the rotation vector, which
+    // the solver allows per chart axis as scaled(kPosition, max(|r0|, |r_f|)) +
+    // kTravelRelative × its path (r0 = 0, |r_f| <= π): |δr| <= 3 scaled(kPosition, π)
+    // + 4 kTravelRelative rot_path (the factors of the pose check above).
+    // J(r_f + δr) ṙ_f - J(r_f) ṙ_f = H_r[δr, ṙ_f] + O(δr²), H[x, y] = (∂J/∂r · x) y
+    // (so3::jacobian_rate_times); over every r, |H[x, x]| <= c1 |x|² gives
+    // |H[x, y] + H[y, x]| <= 2 c1 |x| |y| (polarisation), |H[y, x] + 2 H[x, y]| <= c2 |x| |y|
+    // (so3_bounds.hpp), hence |H[x, y]| <= (c2 + 2 c1) |x| |y|. And |ṙ_f| = |J(r_f)⁻¹ ω_f|
+    // <= (π/2) |ω_f| for |r_f| <= π (J's smallest singular value sin(θ/2)/(θ/2) >= 2/π;
+    // velocity control: r_f = r_end < π, checked above). Rounding grows with travel:
+    // a plan turning 2.6e7 rad in the chart (uncertified, |ṙ| up to 2.7e5 for
+    // |ω| <= 100) ended 2.6e-7 rad off, and |ṙ_f| = 43 moved ω by 4.2e-6 (fuzz_pose).
+    const double dr = 3 * tolerance::scaled(tolerance::kPosition, kPi) + 4 * tolerance::kTravelRelative * rot_path;
+    const double c_h = so3::kJerkBilinearBound + 2 * so3::kJacobianRateBound;
+    const double tw_chart = tw + c_h * (kPi / 2) * in.target_twist.angular.norm() * dr;
+    if ((e.twist.angular - in.target_twist.angular).norm() > tw_chart) {
       finding("end angular twist " + vec(e.twist.angular) + ", target " + vec(in.target_twist.angular) +
-                  " (tolerance " + number(tw) + ")",
+                  " (tolerance " + number(tw_chart) + ")",
               what);
     }
     if ((e.twist_rate.angular - in.target_twist_rate.angular).norm() > ta) {

@@ -92,6 +92,36 @@ TEST(PathPlannerTest, ACornerToleranceSlowsTheCornerDown) {
   EXPECT_NEAR(path.duration(), path.duration_stop_at_via(), 1e-12);
 }
 
+TEST(PathPlannerTest, AStopReportsTheSameWhateverMadeIt) {
+  // A corner tolerance the transition cannot keep turns the via point into a stop;
+  // its report kept the last attempted transition's t_imp (and v_in, ..., feasible),
+  // where stop_at reported t_imp = 0. Both now report no transition.
+  PathInput<3> tight = paper_path();
+  tight.corner_tolerance = 1e-5;
+  PathInput<3> asked = paper_path();
+  asked.stop_at = {1};
+  PathTrajectory<3> a, b;
+  ASSERT_EQ(plan_path(tight, a), Result::Finished);
+  ASSERT_EQ(plan_path(asked, b), Result::Finished);
+  const TransitionReport<3>& x = a.transitions()[0];
+  const TransitionReport<3>& y = b.transitions()[0];
+  ASSERT_TRUE(x.stopped);
+  ASSERT_TRUE(y.stopped);
+  for (const TransitionReport<3>* r : {&x, &y}) {
+    EXPECT_EQ(r->t_imp, 0.0);
+    EXPECT_EQ(r->corner_deviation, 0.0);
+    EXPECT_EQ(r->v_in, Vector<3>::Zero());
+    EXPECT_EQ(r->v_out, Vector<3>::Zero());
+    EXPECT_EQ(r->distance, Vector<3>::Zero());
+    EXPECT_EQ(r->t_opt, Vector<3>::Zero());
+    EXPECT_TRUE(r->feasible.empty());
+    EXPECT_NEAR(r->t_stop, 5.0 / 3.0, 1e-12);
+    EXPECT_NEAR(r->start_time, 11.0 / 6.0, 1e-12);
+  }
+  EXPECT_EQ(x.speed_factor, y.speed_factor);
+  EXPECT_NEAR(a.duration(), b.duration(), 1e-12);
+}
+
 TEST(PathPlannerTest, CollinearRepeatedAndReversingPoints) {
   PathInput<2> in;
   in.max_velocity.setConstant(1);

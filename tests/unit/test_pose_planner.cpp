@@ -394,5 +394,67 @@ TEST(PosePlannerRegression, NearlyParallelStartAndTargetRatesKeepTheStartTwist) 
   EXPECT_LT((B.transpose() * B - Eigen::Matrix3d::Identity()).norm(), 1e-15);
 }
 
+TEST(PosePlannerRegression, TheEndStateIsSampledAtEveryCoordinatesOwnEnd) {
+  // One chart profile lasted an ulp longer than the trajectory (30.599445715194904 s
+  // against 30.5994457151949): at_time(duration()) fell inside its last jerk phase
+  // (1.6e8 rad/s³) and the twist rate ended 3.8e-7 off the target.
+  const double inf = std::numeric_limits<double>::infinity();
+  PoseInput in;
+  in.current_pose.position << 0, -501731.89898527501, 0;
+  in.current_pose.orientation =
+      Eigen::Quaterniond(-0.59567081211264439, -0.22023522928275049, -0.77243619725869073, -0.0041287462222940816);
+  in.current_twist.linear << 0, 57735.026918962569, -57735.026918962583;
+  in.current_twist.angular.setConstant(5.7735026918962593e-16);
+  in.current_twist_rate.linear << 0, 89353.276380891592, 44676.638190445803;
+  in.current_twist_rate.angular.setConstant(5.7735026918962593e-16);
+  in.target_pose.position << 0, -501731.89898527501, 0;
+  in.target_pose.orientation =
+      Eigen::Quaterniond(0.59567021706477008, 0.22023500938517662, 0.77243542553913946, 0.0041287425797113175);
+  in.target_twist_rate.angular << 0, 0, 0.70687777621265679;
+  in.limits.max_linear_velocity.setConstant(inf);
+  in.limits.max_linear_acceleration.setConstant(inf);
+  in.limits.max_linear_jerk.setConstant(inf);
+  in.limits.linear_norm_limits = NormLimits{100000, 100000, 100000};
+  in.limits.max_angular_velocity = 0.10083972373915344;
+  in.limits.max_angular_acceleration = 10.466614338928258;
+  in.limits.max_angular_jerk = 1000000000;
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished) << describe_pose_input(in);
+  const PoseState e = t.at_time(t.duration());
+  EXPECT_LT((e.twist_rate.angular - in.target_twist_rate.angular).norm(), 3e-9) << describe_pose_input(in);
+  EXPECT_LT((e.twist.angular - in.target_twist.angular).norm(), 1e-12);
+  EXPECT_TRUE(WithinBounds(sample_maxima(t, 400), t.angular_bounds())) << describe_pose_input(in);
+}
+
+TEST(PosePlannerRegression, BoundsCoverPiecesShorterThanTheTimeResolution) {
+  // Velocity control lasting 3214 s: its last jerk phases, 2.9e-13 .. 1.9e-11 s, left
+  // merged pieces of one ulp of t, whose midpoint (where the bound read the jerk)
+  // rounded into the next phase; at_time at the piece's start combined other jerks:
+  // sampled |dα/dt| 159110 above angular_bounds() 153886.
+  const double inf = std::numeric_limits<double>::infinity();
+  PoseInput in;
+  in.current_pose.position << 205448.57613797454, -415061507.40188044, -44.271000228885327;
+  in.current_pose.orientation = Eigen::Quaterniond(-1, -0.0, -0.0, -0.0);
+  in.current_twist.linear << 0, 1.0000000000000001e-15, 0;
+  in.current_twist.angular.setConstant(1.2006723377993591);
+  in.current_twist_rate.linear << 0, -2.8226891884471073, 0;
+  in.current_twist_rate.angular << -1.1453628193506935, 0.66312304551414758, -1.4437710802646526;
+  in.target_pose.position << 415305.13935850031, -415602061.17108184, -814760.07757050171;
+  in.limits.max_linear_velocity << 18.193748165329623, 97050.843278908098, inf;
+  in.limits.max_linear_acceleration << 137.64178182969457, 43.758459852886411, inf;
+  in.limits.max_linear_jerk << 0.14195901142834799, 667.88910099433542, inf;
+  in.limits.linear_norm_limits = NormLimits{100, 37.877208621119465, 54.431596426743447};
+  in.limits.max_angular_velocity = 5.8638781790982204;
+  in.limits.max_angular_acceleration = 1.9999999999999991;
+  in.limits.max_angular_jerk = 466349.34981025459;
+  in.control_interface = ControlInterface::Velocity;
+  in.minimum_duration = 3213.9716278929718;
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished) << describe_pose_input(in);
+  const PoseSampleMaxima m = sample_maxima(t, 400);
+  EXPECT_TRUE(WithinBounds(m, t.angular_bounds())) << describe_pose_input(in);
+  EXPECT_GT(m.angular_jerk, 1.5e5);  // the combination is sampled (the bound must cover it)
+}
+
 }  // namespace
 }  // namespace softmotion::testing

@@ -29,7 +29,8 @@ struct GroupExtrema {
 
 /// Call f(x, v, a, j, h) for every piece of constant jerk of axes first .. first+2 of
 /// `t` over [0, t.duration()]: x, v, a the state at the piece's start, j its jerk, h
-/// its length (a motion of zero duration: one piece of length 0 at the start).
+/// its length; then the end state as a piece of length 0 (PoseTrajectory::at_time at
+/// and after T).
 template <class F>
 void for_each_piece(const Trajectory<6>& t, int first, F&& f) noexcept {
   constexpr int kMax = 3 * (Profile::kMaxPhases + 1) + 2;
@@ -46,7 +47,6 @@ void for_each_piece(const Trajectory<6>& t, int first, F&& f) noexcept {
     }
   }
   std::sort(cuts, cuts + n);
-  bool any = false;
   for (int k = 0; k + 1 < n; ++k) {
     const double t0 = cuts[k], h = cuts[k + 1] - t0;
     if (!(h > 0)) continue;
@@ -57,21 +57,29 @@ void for_each_piece(const Trajectory<6>& t, int first, F&& f) noexcept {
       x[i] = s.position;
       v[i] = s.velocity;
       a[i] = s.acceleration;
-      j[i] = p.at_time(t0 + 0.5 * h).jerk;  // the jerk inside the piece
+      // The jerk at_time reports on the whole piece [t0, t0 + h): the phase containing
+      // t0 (Profile::at_time's phases are half-open, and no border of this axis lies
+      // inside the piece). Not the midpoint t0 + h/2: for a piece shorter than two ulps
+      // of t0 (phases of 1e-13 s at t = 3214 s, fuzz_pose) the midpoint rounds to
+      // t0 + h and takes the jerk of the next phase, so a combination of jerks that
+      // at_time(t0) returns was never bounded (sampled |dα/dt| 159110 above the
+      // certified 153886).
+      j[i] = s.jerk;
     }
     f(x, v, a, j, h);
-    any = true;
   }
-  if (!any) {
-    Eigen::Vector3d x, v, a;
-    for (int i = 0; i < 3; ++i) {
-      const Sample s = t.profile(first + i).at_time(0.0);
-      x[i] = s.position;
-      v[i] = s.velocity;
-      a[i] = s.acceleration;
-    }
-    f(x, v, a, Eigen::Vector3d::Zero(), 0.0);
+  // The end: PoseTrajectory::at_time(T) samples every coordinate at its own end state
+  // (a profile may last an ulp longer than T, past the last piece), with zero jerk.
+  // For a motion of zero duration this is the start.
+  Eigen::Vector3d x, v, a;
+  for (int i = 0; i < 3; ++i) {
+    const Profile& p = t.profile(first + i);
+    const Sample s = p.at_time(std::fmax(T, p.duration()));
+    x[i] = s.position;
+    v[i] = s.velocity;
+    a[i] = s.acceleration;
   }
+  f(x, v, a, Eigen::Vector3d::Zero(), 0.0);
 }
 
 inline Eigen::Vector3d velocity_in_piece(const Eigen::Vector3d& v, const Eigen::Vector3d& a, const Eigen::Vector3d& j,

@@ -403,8 +403,23 @@ template <int N>
       const LineSegment<N>& a = seg[static_cast<std::size_t>(k - 1)];
       const LineSegment<N>& b = seg[static_cast<std::size_t>(k)];
       rep.t_stop = a.t_dec + b.t_acc;
+      // A stop has no transition: its report says so the same way whether stop_at
+      // asked for it or a corner that could not be kept made it (TransitionReport).
+      // A via turned into a stop after a failed attempt kept that attempt's t_imp
+      // (0.57 s), v_in, v_out, distance, t_opt and feasible sets, where a requested
+      // stop reported t_imp = 0 (and left the vectors unset).
+      auto as_stop = [n](TransitionReport<N>& r) {
+        r.stopped = true;
+        r.v_in = Vector<N>::Zero(n);
+        r.v_out = Vector<N>::Zero(n);
+        r.distance = Vector<N>::Zero(n);
+        r.t_opt = Vector<N>::Zero(n);
+        r.t_imp = 0;
+        r.feasible.clear();
+        r.corner_deviation = 0;
+      };
       if (rep.stopped) {
-        rep.corner_deviation = 0;
+        as_stop(rep);
         continue;
       }
       const Vector<N>& P = pts[static_cast<std::size_t>(k)];
@@ -442,8 +457,7 @@ template <int N>
         if (rep.speed_factor < 1e-3) {
           stop[static_cast<std::size_t>(k)] = 1;
           via_speed[static_cast<std::size_t>(k)] = 1.0;
-          rep.stopped = true;
-          rep.corner_deviation = 0;
+          as_stop(rep);
         } else {
           via_speed[static_cast<std::size_t>(k)] *= 0.7;
         }
@@ -499,13 +513,19 @@ template <int N>
       const Input<N> lb = detail::segment_input(in, seg_limits_index(k + 1), b.from, b.to);
       detail::transition_limits(in, la, lb, ti);
       ti.minimum_duration = reports[static_cast<std::size_t>(k + 1)].t_imp;
+      // The transition of the planning pass, from the planned body end state: kept
+      // in case the re-plan from the exact state fails (fuzzing: a t_imp on the edge
+      // of a blocked interval that the rounding-level change of the start state
+      // moves). Using it costs a jump of rounding size, not the whole path.
+      const Trajectory<N> planned = t;
       Validation tv;
       const Result r = calculate(ti, t, &tv);
       ti.minimum_duration = 0;
-      if (r != Result::Finished) {
+      if (r == Result::ErrorOutOfRange) {
         if (details) *details = tv;
-        return Result::ErrorNoSolution;
+        return r;
       }
+      if (r != Result::Finished) t = planned;
       reports[static_cast<std::size_t>(k + 1)].start_time = out.duration();
       detail::PathTrajectoryAccess<N>::append(out, t);
       // The next body starts from the transition's exact target (the transition

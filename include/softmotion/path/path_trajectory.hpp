@@ -11,6 +11,13 @@
 namespace softmotion {
 
 /// What the planner did at one via point (paper §IV-C's transition table, per axis).
+///
+/// A stopped via point (asked for in PathInput::stop_at, or made a stop because no
+/// transition kept corner_tolerance or the norm limits) has no transition: t_imp,
+/// corner_deviation, v_in, v_out, distance and t_opt are 0 and feasible is empty,
+/// whichever the reason; t_stop is the time the stop takes (the end of the incoming
+/// segment's deceleration plus the outgoing one's acceleration), start_time when the
+/// motion reaches the via point.
 template <int N>
 struct TransitionReport {
   int via = 0;             ///< index of the via point in the input (1 .. n-1)
@@ -20,7 +27,7 @@ struct TransitionReport {
   Vector<N> distance;      ///< [unit] per axis: displacement of the transition, D
   Vector<N> t_opt;         ///< [s] per axis: time-optimal transition duration, T_opt
   double t_stop = 0.0;     ///< [s] duration of stopping at the via point instead (T_stop)
-  double t_imp = 0.0;      ///< [s] the synchronised transition duration (T_imp)
+  double t_imp = 0.0;      ///< [s] the synchronised transition duration (T_imp); 0 when stopped
   double start_time = 0.0; ///< [s] when the transition (or the stop) begins in the path
   std::vector<DurationSet> feasible;  ///< per axis: the durations the transition can take (paper Fig. 9)
   double corner_deviation = 0.0;      ///< [unit] closest approach of the path to the via point

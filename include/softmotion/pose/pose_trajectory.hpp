@@ -33,15 +33,31 @@ class PoseTrajectory {
 
   /// State at `t` [s] (before 0: the start; after the end: the coordinates
   /// continue at constant acceleration, i.e. at rest for a target at rest).
+  /// From duration() on, every coordinate is sampled at or after its own end, so
+  /// at_time(duration()) is exactly the end state the solver produced.
   [[nodiscard]] PoseState at_time(double t) const noexcept {
     Vector<6> c, cd, cdd, cddd;
-    coordinates_.at_time(t, c, cd, cdd, cddd);
+    if (t >= duration()) {
+      for (int i = 0; i < 6; ++i) {
+        const Sample s = end_sample(i, t);
+        c[i] = s.position;
+        cd[i] = s.velocity;
+        cdd[i] = s.acceleration;
+        cddd[i] = s.jerk;
+      }
+    } else {
+      coordinates_.at_time(t, c, cd, cdd, cddd);
+    }
     return chart_.state(c, cd, cdd, cddd);
   }
   /// Pose only at `t` [s].
   [[nodiscard]] Pose pose_at_time(double t) const noexcept {
     Vector<6> c;
-    coordinates_.at_time(t, c);
+    if (t >= duration()) {
+      for (int i = 0; i < 6; ++i) c[i] = end_sample(i, t).position;
+    } else {
+      coordinates_.at_time(t, c);
+    }
     return chart_.pose(c);
   }
 
@@ -71,6 +87,16 @@ class PoseTrajectory {
 
  private:
   friend struct detail::PoseTrajectoryAccess;
+  /// Coordinate `i` at `t` >= duration(), at its own end at the earliest. The
+  /// synchronised profiles last duration() only to rounding: one may end an ulp of
+  /// duration() later (30.599445715194904 s against 30.5994457151949, fuzz_pose),
+  /// and at_time(duration()) then fell inside its last jerk phase, an ulp before its
+  /// end, with an error of |jerk| × ulp: a twist rate 3.8e-7 off the target for a
+  /// jerk of 1.6e8 rad/s³, 400 times the 1-D solver's end tolerance.
+  [[nodiscard]] Sample end_sample(int i, double t) const noexcept {
+    const Profile& p = coordinates_.profile(i);
+    return p.at_time(t > p.duration() ? t : p.duration());
+  }
   PoseChart chart_;
   Trajectory<6> coordinates_;
   PoseMethod method_ = PoseMethod::FixedAxis;
