@@ -525,7 +525,20 @@ template <int N>
         if (details) *details = tv;
         return r;
       }
-      if (r != Result::Finished) t = planned;
+      if (r != Result::Finished) {
+        // Only when the planned transition does start where the body ended (within
+        // rounding); otherwise the path cannot be joined and the failure stands.
+        Vector<N> p0 = p, v0 = vel, a0 = acc;
+        planned.at_time(0.0, p0, v0, a0);
+        const double scale = 1 + p.cwiseAbs().maxCoeff() + vel.cwiseAbs().maxCoeff() + acc.cwiseAbs().maxCoeff();
+        const double gap = (p0 - p).cwiseAbs().maxCoeff() + (v0 - vel).cwiseAbs().maxCoeff() +
+                           (a0 - acc).cwiseAbs().maxCoeff();
+        if (!(planned.duration() > 0) || !(gap <= 1e-9 * scale)) {
+          if (details) *details = tv;
+          return Result::ErrorNoSolution;
+        }
+        t = planned;
+      }
       reports[static_cast<std::size_t>(k + 1)].start_time = out.duration();
       detail::PathTrajectoryAccess<N>::append(out, t);
       // The next body starts from the transition's exact target (the transition
