@@ -187,7 +187,8 @@ void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, 
   bool prev = true;
   double prev_t = t_opt;
   int nb = 0;
-  Interval blocked[DurationSet::kMaxBlocked + 8];
+  constexpr int kCapacity = DurationSet::kMaxBlocked + 8;
+  Interval blocked[kCapacity];
   for (int k = 1; k <= kSamples; ++k) {
     const double T = t_opt + (t_safe - t_opt) * k / kSamples;
     const bool f = k == kSamples ? true : feasible(T);
@@ -197,11 +198,16 @@ void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, 
         const double mid = 0.5 * (lo + hi);
         (feasible(mid) == prev ? lo : hi) = mid;
       }
+      // Past the capacity a new blocked stretch is merged into the last one, the
+      // feasible gap between them included (conservative, like the merge below).
+      // (Fuzzing: the 11th stretch was written one past the array, UBSan.)
       if (!f) {
-        blocked[nb].lo = lo;
-      } else if (nb < DurationSet::kMaxBlocked + 8) {
+        if (nb < kCapacity) blocked[nb].lo = lo;
+      } else if (nb < kCapacity) {
         blocked[nb].hi = hi;
         ++nb;
+      } else {
+        blocked[kCapacity - 1].hi = hi;
       }
     }
     prev = f;
