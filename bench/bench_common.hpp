@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "softmotion/core/result.hpp"
 #include "support/random_problems.hpp"
 
 namespace softmotion::bench {
@@ -58,6 +59,21 @@ void latency_counters(benchmark::State& state, std::size_t n, int rounds, F&& fn
   state.counters["mean_us"] = sum / static_cast<double>(n);
   state.counters["p99_us"] = medians[static_cast<std::size_t>(0.99 * static_cast<double>(n - 1))];
   state.counters["max_us"] = medians.back();
+}
+
+/// Steady-state online updates: the output fed back, the input otherwise unchanged,
+/// so each update only samples the stored trajectory one period further. `in` must
+/// describe a motion longer than the benchmark (a far target, a short period).
+template <class Generator, class In, class Out>
+void steady_updates(benchmark::State& state, Generator& gen, In& in, Out& out) {
+  if (gen.update(in, out) != Result::Working) state.SkipWithError("no motion");
+  out.pass_to_input(in);
+  for (auto _ : state) {
+    const Result r = gen.update(in, out);
+    benchmark::DoNotOptimize(r);
+    out.pass_to_input(in);
+    benchmark::DoNotOptimize(in);
+  }
 }
 
 }  // namespace softmotion::bench

@@ -28,14 +28,7 @@ void BM_OnlineSteadyUpdate7(benchmark::State& state) {
   in.target_position.array() += 1000.0;  // far away: the motion lasts the whole benchmark
   OnlineGenerator<7> gen(1e-9);
   Output<7> out;
-  if (gen.update(in, out) != Result::Working) state.SkipWithError("no motion");
-  out.pass_to_input(in);
-  for (auto _ : state) {
-    const Result r = gen.update(in, out);
-    benchmark::DoNotOptimize(r);
-    out.pass_to_input(in);
-    benchmark::DoNotOptimize(in);
-  }
+  steady_updates(state, gen, in, out);
 }
 BENCHMARK(BM_OnlineSteadyUpdate7);
 

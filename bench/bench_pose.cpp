@@ -78,14 +78,7 @@ void BM_PoseOnlineSteadyUpdate(benchmark::State& state) {
   in.target_pose.position.array() += 100.0;  // far away: the motion lasts the whole benchmark
   PoseOnlineGenerator gen(1e-6);
   PoseOutput out;
-  if (gen.update(in, out) != Result::Working) state.SkipWithError("no motion");
-  out.pass_to_input(in);
-  for (auto _ : state) {
-    const Result r = gen.update(in, out);
-    benchmark::DoNotOptimize(r);
-    out.pass_to_input(in);
-    benchmark::DoNotOptimize(in);
-  }
+  steady_updates(state, gen, in, out);
 }
 BENCHMARK(BM_PoseOnlineSteadyUpdate);
 
