@@ -29,11 +29,15 @@ void fail(CliAnswer& answer, const std::string& result, std::string message) {
 }
 
 namespace {
-/// The library input of a CLI problem (the answer's scratch Input keeps its capacity).
-void fill_input(const CliProblem& p, Input<Dynamic>& in) {
+/// The library input of a CLI problem (the answer's scratch Input keeps its
+/// capacity). For a fixed N the problem has N axes.
+template <int N>
+void fill_input(const CliProblem& p, Input<N>& in) {
   const int n = static_cast<int>(p.axis_count());
-  if (in.axes() != n) in.resize(n);
-  auto copy = [n](const std::vector<double>& from, Vector<Dynamic>& to) {
+  if constexpr (N == Dynamic) {
+    if (in.axes() != n) in.resize(n);
+  }
+  auto copy = [n](const std::vector<double>& from, Vector<N>& to) {
     for (int i = 0; i < n; ++i) to[i] = from[static_cast<std::size_t>(i)];
   };
   copy(p.current_position, in.current_position);
@@ -45,15 +49,25 @@ void fill_input(const CliProblem& p, Input<Dynamic>& in) {
   copy(p.max_velocity, in.max_velocity);
   copy(p.max_acceleration, in.max_acceleration);
   copy(p.max_jerk, in.max_jerk);
-  if (!in.min_velocity || in.min_velocity->size() != n) in.min_velocity = Vector<Dynamic>(n);
-  if (!in.min_acceleration || in.min_acceleration->size() != n) in.min_acceleration = Vector<Dynamic>(n);
+  for (std::optional<Vector<N>>* m : {&in.min_velocity, &in.min_acceleration}) {
+    if (!*m) m->emplace(Vector<N>::Zero(n));
+    if constexpr (N == Dynamic) {
+      if ((*m)->size() != n) (*m)->resize(n);
+    }
+  }
   copy(p.min_velocity, *in.min_velocity);
   copy(p.min_acceleration, *in.min_acceleration);
   in.control_interface = p.control_interface;
   if (p.per_axis_control_interface.empty()) {
     in.per_axis_control_interface.reset();
-  } else {
+  } else if constexpr (N == Dynamic) {
     in.per_axis_control_interface = p.per_axis_control_interface;
+  } else {
+    in.per_axis_control_interface.emplace();
+    for (int i = 0; i < n; ++i) {
+      (*in.per_axis_control_interface)[static_cast<std::size_t>(i)] =
+          p.per_axis_control_interface[static_cast<std::size_t>(i)];
+    }
   }
   in.synchronization = p.synchronization;
   in.minimum_duration = p.minimum_duration;
@@ -227,6 +241,43 @@ double median_of(std::vector<double>& v) {
 // The timing table holds cases × repeat doubles; refuse beyond 400 MB.
 constexpr std::uint64_t kMaxTimings = 50000000;
 
+/// The rounds over the N-axis cases (the first cases.size() entries of ns, each
+/// `rounds` wide): inputs built before, only softmotion::calculate timed. For a
+/// fixed N every case has N axes.
+template <int N>
+void time_cases(const std::vector<CliProblem>& cases, std::size_t rounds, std::vector<double>& ns,
+                std::vector<bool>& case_failed) {
+  const std::size_t n = cases.size();
+  std::vector<Input<N>> inputs;
+  inputs.reserve(n);
+  std::size_t most_axes = 1;
+  for (const CliProblem& p : cases) {
+    if constexpr (N == Dynamic) {
+      inputs.emplace_back(static_cast<int>(p.axis_count()));
+    } else {
+      inputs.emplace_back();
+    }
+    fill_input(p, inputs.back());
+    most_axes = std::max(most_axes, p.axis_count());
+  }
+  Trajectory<N> trajectory = make_trajectory<N>(static_cast<int>(most_axes));
+  using Clock = std::chrono::steady_clock;
+  for (std::size_t r = 0; r < rounds; ++r) {
+    for (std::size_t c = 0; c < n; ++c) {
+      if constexpr (N == Dynamic) {
+        if (trajectory.axes() != inputs[c].axes()) trajectory.resize(inputs[c].axes());  // outside the timing
+      }
+      const Clock::time_point t0 = Clock::now();
+      const Result result = softmotion::calculate(inputs[c], trajectory);
+      do_not_optimize(result);
+      do_not_optimize(trajectory.duration());
+      const Clock::time_point t1 = Clock::now();
+      ns[c * rounds + r] = std::chrono::duration<double, std::nano>(t1 - t0).count();
+      if (result != Result::Finished) case_failed[c] = true;
+    }
+  }
+}
+
 }  // namespace
 
 int run_bench(std::istream& in, std::ostream& out, int repeat) {
@@ -260,37 +311,32 @@ int run_bench(std::istream& in, std::ostream& out, int repeat) {
 
   std::vector<double> ns(n * rounds);  // ns[c * rounds + r]
   std::vector<bool> case_failed(n, false);
-  // The library's inputs are built before the rounds: only softmotion::calculate is timed.
-  std::vector<Input<Dynamic>> inputs;
-  inputs.reserve(n);
-  std::size_t most_axes = 1;
+  // Files of one axis count up to 7 (the usual case) are timed with the
+  // fixed-size Input<N> a C++ controller would use; mixed files with Dynamic.
+  std::size_t common_axes = n_axes > 0 ? cases[0].axis_count() : 0;
   for (const CliProblem& p : cases) {
-    inputs.emplace_back(static_cast<int>(p.axis_count()));
-    fill_input(p, inputs.back());
-    most_axes = std::max(most_axes, p.axis_count());
+    if (p.axis_count() != common_axes) common_axes = 0;
   }
-  Trajectory<Dynamic> trajectory(static_cast<int>(most_axes));
+  switch (common_axes) {
+    case 1: time_cases<1>(cases, rounds, ns, case_failed); break;
+    case 2: time_cases<2>(cases, rounds, ns, case_failed); break;
+    case 3: time_cases<3>(cases, rounds, ns, case_failed); break;
+    case 4: time_cases<4>(cases, rounds, ns, case_failed); break;
+    case 5: time_cases<5>(cases, rounds, ns, case_failed); break;
+    case 6: time_cases<6>(cases, rounds, ns, case_failed); break;
+    case 7: time_cases<7>(cases, rounds, ns, case_failed); break;
+    default: time_cases<Dynamic>(cases, rounds, ns, case_failed); break;
+  }
   CliPoseAnswer pose_answer;
   using Clock = std::chrono::steady_clock;
   for (std::size_t r = 0; r < rounds; ++r) {
-    for (std::size_t c = 0; c < n; ++c) {
-      if (c >= n_axes) {
-        const Clock::time_point t0 = Clock::now();
-        calculate_pose(pose_cases[c - n_axes], pose_answer);
-        do_not_optimize(pose_answer.ok);
-        const Clock::time_point t1 = Clock::now();
-        ns[c * rounds + r] = std::chrono::duration<double, std::nano>(t1 - t0).count();
-        if (!pose_answer.ok) case_failed[c] = true;
-        continue;
-      }
-      if (trajectory.axes() != inputs[c].axes()) trajectory.resize(inputs[c].axes());  // outside the timing
+    for (std::size_t c = n_axes; c < n; ++c) {
       const Clock::time_point t0 = Clock::now();
-      const Result result = softmotion::calculate(inputs[c], trajectory);
-      do_not_optimize(result);
-      do_not_optimize(trajectory.duration());
+      calculate_pose(pose_cases[c - n_axes], pose_answer);
+      do_not_optimize(pose_answer.ok);
       const Clock::time_point t1 = Clock::now();
       ns[c * rounds + r] = std::chrono::duration<double, std::nano>(t1 - t0).count();
-      if (result != Result::Finished) case_failed[c] = true;
+      if (!pose_answer.ok) case_failed[c] = true;
     }
   }
   failed += static_cast<std::size_t>(std::count(case_failed.begin(), case_failed.end(), true));

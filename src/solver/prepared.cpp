@@ -85,15 +85,20 @@ bool reaches_target(const Prepared& pr, const Profile& profile, double extra_tra
          std::fabs(e.acceleration - pr.q.af) <= pr.tol.a;
 }
 
-bool beyond_supported_range(const Prepared& pr, double duration) noexcept {
+bool beyond_supported_range(const Problem1& q, double start_velocity, double start_acceleration, double brake_p,
+                            double brake_duration, double duration) noexcept {
   // ALGORITHM.md §8: limits in [1e-3, 1e6] (jerk up to 1e9), displacements up to
   // 1e4, durations up to 1e4 s.
-  const Problem1& q = pr.q;
   auto outside = [](double x, double lo, double hi) { return std::fabs(x) < lo || std::fabs(x) > hi; };
-  return duration > 1e4 || std::fabs(q.D + pr.brake.p) > 1e4 || outside(q.v_max, 1e-3, 1e6) ||
+  return duration > 1e4 || std::fabs(q.D + brake_p) > 1e4 || outside(q.v_max, 1e-3, 1e6) ||
          (q.v_min != 0 && outside(q.v_min, 1e-3, 1e6)) || outside(q.a_max, 1e-3, 1e6) || outside(q.a_min, 1e-3, 1e6) ||
-         outside(q.j, 1e-3, 1e9) || std::fabs(pr.start.velocity) > 1e6 || std::fabs(pr.start.acceleration) > 1e6 ||
-         pr.brake.duration > 1e4;
+         outside(q.j, 1e-3, 1e9) || std::fabs(start_velocity) > 1e6 || std::fabs(start_acceleration) > 1e6 ||
+         brake_duration > 1e4;
+}
+
+bool beyond_supported_range(const Prepared& pr, double duration) noexcept {
+  return beyond_supported_range(pr.q, pr.start.velocity, pr.start.acceleration, pr.brake.p, pr.brake.duration,
+                                duration);
 }
 
 Result fallback_failure(const Prepared& pr, double duration) noexcept {
@@ -139,9 +144,9 @@ Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile) 
 
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept {
   profile.reset(pr.start);
-  for (int i = 0; i < pr.brake.n; ++i) profile.append(pr.brake.t[i], pr.brake.jerk[i]);
+  profile.append(pr.brake.t, pr.brake.jerk, pr.brake.n);
   profile.set_brake_phase_count(profile.phase_count());
-  for (int i = 0; i < c.n; ++i) profile.append(c.t[i], c.jerk[i]);
+  profile.append(c.t, c.jerk, c.n);
 }
 
 bool reachable_range(const Prepared& pr, double T, Candidate& lo, Candidate& hi) noexcept {

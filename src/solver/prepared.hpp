@@ -55,6 +55,10 @@ Result fallback_failure(const Prepared& pr, double duration) noexcept;
 /// True when the problem or a motion of `duration` [s] lies beyond the supported
 /// range of ALGORITHM.md §8.
 bool beyond_supported_range(const Prepared& pr, double duration) noexcept;
+/// The same from the parts of a Prepared (q after the brake of displacement
+/// `brake_p` and duration `brake_duration` [s]).
+bool beyond_supported_range(const Problem1& q, double start_velocity, double start_acceleration, double brake_p,
+                            double brake_duration, double duration) noexcept;
 
 /// The last word on a Finished answer beyond the supported range: there the closed
 /// forms' candidates, checked in their own relative arithmetic, may differ from the

@@ -13,7 +13,6 @@
 #include <cmath>
 
 #include "rest_to_rest.hpp"
-#include "softmotion/detail/roots.hpp"
 #include "softmotion/solver/solver.hpp"
 
 namespace softmotion {
@@ -24,50 +23,47 @@ struct Half {
   double t_j, t_a, duration, distance;
 };
 
-Half half_at(double vp, double A, double j) noexcept {
+// One half at peak velocity vp; iA = 1/A and ij = 1/j are passed in so that the
+// whole closed form costs three divisions (their latency, not the arithmetic,
+// is what a rest-to-rest plan spends its time on).
+Half half_at(double vp, double A, double iA, double j, double ij) noexcept {
+  // Both forms, then a select: which one applies varies from problem to problem.
+  const bool hold = vp * j > A * A;
+  const double t_free = std::sqrt(vp * ij), t_hold = A * ij;
   Half h;
-  if (vp * j <= A * A) {
-    h.t_j = std::sqrt(vp / j);
-    h.t_a = 0;
-  } else {
-    h.t_j = A / j;
-    h.t_a = vp / A - A / j;
-  }
+  h.t_j = hold ? t_hold : t_free;
+  h.t_a = hold ? vp * iA - t_hold : 0.0;
   h.duration = 2 * h.t_j + h.t_a;
   h.distance = 0.5 * vp * h.duration;
   return h;
 }
 
-// Peak velocity of the no-cruise motion covering D with accel A1, decel A2.
-double peak_velocity(double D, double A1, double A2, double j) noexcept {
-  const double isj = 1 / std::sqrt(j);
-  // Regime boundaries at V_p = A1²/j and A2²/j; try each regime, keep the consistent root.
-  const double b1 = A1 * A1 / j, b2 = A2 * A2 / j;
-  // Both without hold.
-  {
-    const double vp = std::cbrt(D * D * j / 4);
-    if (vp <= b1 && vp <= b2) return vp;
-  }
-  // Both with hold: D = V_p/2 (V_p/A1 + A1/j + V_p/A2 + A2/j).
-  {
-    const double a = 0.5 * (1 / A1 + 1 / A2), b = 0.5 * (A1 + A2) / j;
-    double r[2];
-    const int m = detail::solve_quadratic(a, b, -D, r);
-    for (int i = m - 1; i >= 0; --i) {
-      if (r[i] >= b1 && r[i] >= b2) return r[i];
-    }
-  }
-  // One with hold (accel side if b1 < b2): with s = sqrt(V_p),
-  // D = s² (2 s/sqrt(j) + s²/A_h + A_h/j) / 2  ->  s⁴/(2 A_h) + s³/sqrt(j) + s² A_h/(2j) - D = 0.
-  const double Ah = b1 < b2 ? A1 : A2;
-  const double c[5] = {0.5 / Ah, isj, 0.5 * Ah / j, 0.0, -D};
-  double r[4];
-  const int m = detail::roots_in_interval(c, 4, 0.0, std::sqrt(std::fmax(b1, b2)) * 2 + std::sqrt(D) + 1, r);
-  for (int i = m - 1; i >= 0; --i) {
-    const double vp = r[i] * r[i];
-    if (vp > 0) return vp;
-  }
-  return std::cbrt(D * D * j / 4);
+// Peak velocity of the no-cruise motion covering D > 0 with accel A1, decel A2.
+// D(V_p) increases with V_p; the half with the smaller limit A_l starts to hold
+// its acceleration at V_p = A_l²/j, the other at A_h²/j, and each regime has a
+// closed form:
+//   neither holds (D <= 2 A_l³/j²): D = 2 V_p sqrt(V_p/j), so T_j = cbrt(D/(2j));
+//   only the A_l half holds: with x = sqrt(V_p/j) (the other half's T_j)
+//     D = j x³ + j² x⁴/(2 A_l) + A_l x²/2 = x² (j x + A_l)² / (2 A_l),
+//     so x (j x + A_l) = sqrt(2 A_l D), a quadratic in x;
+//   both hold: D = V_p/2 (V_p/A1 + A1/j + V_p/A2 + A2/j), a quadratic in V_p.
+// (The square-root forms are the cancellation-free roots of those quadratics.)
+double peak_velocity(double D, double A1, double iA1, double A2, double iA2, double j, double ij) noexcept {
+  const double Al = A1 < A2 ? A1 : A2, Ah = A1 < A2 ? A2 : A1;
+  const double tl = Al * ij;
+  const double th = Ah * ij, vh = Ah * th;  // the A_h half starts to hold at V_p = vh
+  const double d_mixed = 0.5 * vh * (vh / Al + tl) + vh * th;
+  // All three forms, then a select: the regime varies from problem to problem,
+  // and a mispredicted branch costs more than the arithmetic done in parallel.
+  // (Each form's argument is clamped to >= 0 so that the unused ones stay finite.)
+  const double t_j = std::cbrt(0.5 * D * ij);
+  const double v_none = j * t_j * t_j;
+  const double r = std::sqrt(2 * Al * D);
+  const double x = 2 * r / (Al + std::sqrt(Al * Al + 4 * j * r));
+  const double v_mixed = j * x * x;
+  const double a = 0.5 * (iA1 + iA2), b = 0.5 * (A1 + A2) * ij;
+  const double v_both = 2 * D / (b + std::sqrt(b * b + 4 * a * D));
+  return D <= 2 * Al * tl * tl ? v_none : D <= d_mixed ? v_mixed : v_both;
 }
 
 }  // namespace
@@ -83,14 +79,15 @@ bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* ti
   const double A1 = s > 0 ? q.a_max : -q.a_min;
   const double A2 = s > 0 ? -q.a_min : q.a_max;
   const double j = q.j;
-  Half h1 = half_at(V, A1, j), h2 = half_at(V, A2, j);
+  const double ij = 1 / j, iA1 = 1 / A1, iA2 = 1 / A2;
+  Half h1 = half_at(V, A1, iA1, j, ij), h2 = half_at(V, A2, iA2, j, ij);
   double tv = 0;
   if (h1.distance + h2.distance <= D) {
     tv = (D - h1.distance - h2.distance) / V;
   } else if (D > 0) {
-    const double vp = peak_velocity(D, A1, A2, j);
-    h1 = half_at(vp, A1, j);
-    h2 = half_at(vp, A2, j);
+    const double vp = peak_velocity(D, A1, iA1, A2, iA2, j, ij);
+    h1 = half_at(vp, A1, iA1, j, ij);
+    h2 = half_at(vp, A2, iA2, j, ij);
   } else {
     h1 = h2 = Half{0, 0, 0, 0};
   }
@@ -139,7 +136,7 @@ Result solve_rest_to_rest(double start_position, double target_position, const A
   detail::Candidate c;
   if (!detail::rest_to_rest_candidate(q, c, &times)) return Result::ErrorPositionUnreachable;
   profile.reset(p.current);
-  for (int i = 0; i < c.n; ++i) profile.append(c.t[i], c.jerk[i]);
+  profile.append(c.t, c.jerk, c.n);
   return Result::Finished;
 }
 

@@ -60,7 +60,7 @@ bool blend(const Prepared& pr, const Candidate& lo, const Candidate& hi, Profile
   // jerk (truncating the longer one instead would change its end acceleration).
   const Exact end = less(tl[lo.n], th[hi.n]) ? th[hi.n] : tl[lo.n];
   profile.reset(pr.start);
-  for (int i = 0; i < pr.brake.n; ++i) profile.append(pr.brake.t[i], pr.brake.jerk[i]);
+  profile.append(pr.brake.t, pr.brake.jerk, pr.brake.n);
   profile.set_brake_phase_count(profile.phase_count());
   int il = 0, ih = 0;
   Exact t;

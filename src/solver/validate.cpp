@@ -73,6 +73,9 @@ Validation check_brake_range(const State& current, const AxisLimits& L, int axis
   // 1e31 away from the target. Refuse it as out of range instead (the report
   // names the start value that needs the brake; describe() explains).
   const Lim l{L.max_velocity, L.min_velocity, L.max_acceleration, L.min_acceleration, L.max_jerk};
+  // Every tolerance is >= 0, so a state admissible without them is admissible with
+  // them: the common case (a start within the limits) skips the tolerances.
+  if (in_admissible_set(current.velocity, current.acceleration, l, Tolerances{})) return Validation{};
   Problem1 q;
   q.v_max = l.v_max;
   q.v_min = l.v_min;
@@ -100,7 +103,23 @@ Validation check_brake_range(const State& current, const AxisLimits& L, int axis
 
 }  // namespace detail
 
+namespace {
+// Every value finite and within kMaxMagnitude (false for NaN and ±inf too).
+inline bool in_magnitude(double x) noexcept { return std::fabs(x) <= tolerance::kMaxMagnitude; }
+
+// The common case of validate(AxisLimits) in one pass of comparisons; any
+// failure goes to the field-by-field checks that name the field.
+inline bool limits_plainly_valid(const AxisLimits& l) noexcept {
+  using tolerance::kMinLimit;
+  return in_magnitude(l.max_velocity) && in_magnitude(l.min_velocity) && in_magnitude(l.max_acceleration) &&
+         in_magnitude(l.min_acceleration) && in_magnitude(l.max_jerk) && l.max_velocity >= kMinLimit &&
+         (l.min_velocity == 0 || l.min_velocity <= -kMinLimit) && l.max_acceleration >= kMinLimit &&
+         l.min_acceleration <= -kMinLimit && l.max_jerk >= kMinLimit;
+}
+}  // namespace
+
 Validation validate(const AxisLimits& l, int axis) noexcept {
+  if (limits_plainly_valid(l)) return Validation{};
   const double values[5] = {l.max_velocity, l.min_velocity, l.max_acceleration, l.min_acceleration, l.max_jerk};
   const Field fields[5] = {Field::MaxVelocity, Field::MinVelocity, Field::MaxAcceleration, Field::MinAcceleration,
                            Field::MaxJerk};
@@ -127,10 +146,14 @@ Validation validate(const AxisLimits& l, int axis) noexcept {
 }
 
 Validation validate(const AxisProblem& p, int axis) noexcept {
-  Validation v = detail::check_state(p.current, Field::CurrentPosition, axis);
-  if (!v.ok()) return v;
-  v = detail::check_state(p.target, Field::TargetPosition, axis);
-  if (!v.ok()) return v;
+  Validation v;
+  if (!(in_magnitude(p.current.position) && in_magnitude(p.current.velocity) && in_magnitude(p.current.acceleration) &&
+        in_magnitude(p.target.position) && in_magnitude(p.target.velocity) && in_magnitude(p.target.acceleration))) {
+    v = detail::check_state(p.current, Field::CurrentPosition, axis);
+    if (!v.ok()) return v;
+    v = detail::check_state(p.target, Field::TargetPosition, axis);
+    if (!v.ok()) return v;
+  }
   v = validate(p.limits, axis);
   if (!v.ok()) return v;
   v = detail::check_target_kinematics(p.target.velocity, p.target.acceleration, p.limits, axis);

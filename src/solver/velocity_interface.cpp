@@ -11,15 +11,17 @@ namespace softmotion {
 
 namespace detail {
 
-Result prepare_velocity(const State& current, double vf, double af, const AxisLimits& L,
-                        VelocityPrepared& out) noexcept {
-  Validation v = check_state(current, Field::CurrentPosition, -1);
-  if (v.ok()) v = check_value(vf, Field::TargetVelocity, -1);
-  if (v.ok()) v = check_value(af, Field::TargetAcceleration, -1);
-  if (v.ok()) v = validate(L, -1);
-  if (v.ok()) v = check_target_kinematics(vf, af, L, -1);
-  if (v.ok()) v = check_brake_range(current, L, -1);
-  if (!v.ok()) return v.code;
+Result prepare_velocity(const State& current, double vf, double af, const AxisLimits& L, VelocityPrepared& out,
+                        bool validated) noexcept {
+  if (!validated) {
+    Validation v = check_state(current, Field::CurrentPosition, -1);
+    if (v.ok()) v = check_value(vf, Field::TargetVelocity, -1);
+    if (v.ok()) v = check_value(af, Field::TargetAcceleration, -1);
+    if (v.ok()) v = validate(L, -1);
+    if (v.ok()) v = check_target_kinematics(vf, af, L, -1);
+    if (v.ok()) v = check_brake_range(current, L, -1);
+    if (!v.ok()) return v.code;
+  }
   const Lim lim{L.max_velocity, L.min_velocity, L.max_acceleration, L.min_acceleration, L.max_jerk};
   Problem1& q = out.q;
   q.v_max = lim.v_max;
@@ -56,17 +58,19 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
 
 void build_velocity_profile(const State& start, const Brake& brake, const Candidate& c, Profile& profile) noexcept {
   profile.reset(start);
-  for (int i = 0; i < brake.n; ++i) profile.append(brake.t[i], brake.jerk[i]);
+  profile.append(brake.t, brake.jerk, brake.n);
   profile.set_brake_phase_count(profile.phase_count());
-  for (int i = 0; i < c.n; ++i) profile.append(c.t[i], c.jerk[i]);
+  profile.append(c.t, c.jerk, c.n);
 }
 
 }  // namespace detail
 
-Result solve_velocity(const State& current, double target_velocity, double target_acceleration,
-                      const AxisLimits& limits, Profile& profile, DurationSet* durations) noexcept {
+namespace detail {
+namespace {
+Result velocity_min_time(const State& current, double target_velocity, double target_acceleration,
+                         const AxisLimits& limits, Profile& profile, DurationSet* durations, bool validated) noexcept {
   detail::VelocityPrepared vp;
-  const Result r = detail::prepare_velocity(current, target_velocity, target_acceleration, limits, vp);
+  const Result r = detail::prepare_velocity(current, target_velocity, target_acceleration, limits, vp, validated);
   if (r != Result::Finished) return r;
   const detail::Problem1& q = vp.q;
   detail::Pulse pulse;
@@ -82,6 +86,18 @@ Result solve_velocity(const State& current, double target_velocity, double targe
     durations->t_min = profile.duration();  // exactly the returned profile's duration
   }
   return Result::Finished;
+}
+}  // namespace
+
+Result solve_velocity_prevalidated(const State& current, double target_velocity, double target_acceleration,
+                                   const AxisLimits& limits, Profile& profile, DurationSet* durations) noexcept {
+  return velocity_min_time(current, target_velocity, target_acceleration, limits, profile, durations, true);
+}
+}  // namespace detail
+
+Result solve_velocity(const State& current, double target_velocity, double target_acceleration,
+                      const AxisLimits& limits, Profile& profile, DurationSet* durations) noexcept {
+  return detail::velocity_min_time(current, target_velocity, target_acceleration, limits, profile, durations, false);
 }
 
 Result critical_length(const State& current, double target_velocity, double target_acceleration,

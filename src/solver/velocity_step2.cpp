@@ -224,14 +224,16 @@ void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, 
 
 }  // namespace detail
 
-Result solve_velocity_for_duration(const State& current, double target_velocity, double target_acceleration,
-                                   const AxisLimits& L, double duration, Profile& profile) noexcept {
+namespace detail {
+namespace {
+Result velocity_at_duration(const State& current, double target_velocity, double target_acceleration,
+                            const AxisLimits& L, double duration, Profile& profile, bool validated) noexcept {
   if (!std::isfinite(duration) || duration < 0 || duration > tolerance::kMaxDuration) {  // as solve_for_duration
     const Validation v = detail::check_state(current, Field::CurrentPosition, -1);
     return v.ok() ? Result::ErrorInvalidDuration : v.code;
   }
   detail::VelocityPrepared vp;
-  const Result r = detail::prepare_velocity(current, target_velocity, target_acceleration, L, vp);
+  const Result r = detail::prepare_velocity(current, target_velocity, target_acceleration, L, vp, validated);
   if (r != Result::Finished) return r;
   double T = duration - vp.brake.duration;
   if (T < 0) {
@@ -242,6 +244,19 @@ Result solve_velocity_for_duration(const State& current, double target_velocity,
   if (!detail::velocity_for_duration(vp.q, T, vp.tol, c)) return Result::ErrorDurationInfeasible;
   detail::build_velocity_profile(current, vp.brake, c, profile);
   return Result::Finished;
+}
+}  // namespace
+
+Result solve_velocity_for_duration_prevalidated(const State& current, double target_velocity,
+                                                double target_acceleration, const AxisLimits& limits,
+                                                double duration, Profile& profile) noexcept {
+  return velocity_at_duration(current, target_velocity, target_acceleration, limits, duration, profile, true);
+}
+}  // namespace detail
+
+Result solve_velocity_for_duration(const State& current, double target_velocity, double target_acceleration,
+                                   const AxisLimits& L, double duration, Profile& profile) noexcept {
+  return detail::velocity_at_duration(current, target_velocity, target_acceleration, L, duration, profile, false);
 }
 
 }  // namespace softmotion

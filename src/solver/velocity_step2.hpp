@@ -15,8 +15,9 @@ struct VelocityPrepared {
   Tolerances tol;
 };
 
-Result prepare_velocity(const State& current, double vf, double af, const AxisLimits& L,
-                        VelocityPrepared& out) noexcept;
+/// Validate (unless the caller already did: `validated`) and set up.
+Result prepare_velocity(const State& current, double vf, double af, const AxisLimits& L, VelocityPrepared& out,
+                        bool validated = false) noexcept;
 
 /// Profile = brake phases then the candidate's phases.
 void build_velocity_profile(const State& start, const Brake& brake, const Candidate& c, Profile& profile) noexcept;

@@ -80,6 +80,41 @@ TEST(ProfileTest, AppendFailsWhenFullWithoutChangingTheProfile) {
   EXPECT_EQ(p.duration(), d);
 }
 
+TEST(ProfileTest, AppendingManyPhasesAtOnceEqualsAppendingThemOneByOne) {
+  const double durations[6] = {0.25, 0.0, 1.5, -1.0, 0.125, 2.0};
+  const double jerks[6] = {3.0, 9.0, -2.0, 9.0, 0.0, 1.0};
+  const State start{0.5, -1.0, 0.75};
+  Profile one(start), many(start);
+  for (int i = 0; i < 6; ++i) ASSERT_TRUE(one.append(durations[i], jerks[i]));
+  ASSERT_TRUE(many.append(durations, jerks, 6));
+  ASSERT_EQ(many.phase_count(), 4);
+  ASSERT_EQ(many.phase_count(), one.phase_count());
+  for (int k = 0; k <= one.phase_count(); ++k) {
+    EXPECT_EQ(many.phase_start_time(k), one.phase_start_time(k));
+    EXPECT_EQ(many.phase_start_state(k).position, one.phase_start_state(k).position);
+    EXPECT_EQ(many.phase_start_state(k).velocity, one.phase_start_state(k).velocity);
+    EXPECT_EQ(many.phase_start_state(k).acceleration, one.phase_start_state(k).acceleration);
+  }
+  for (int k = 0; k < one.phase_count(); ++k) {
+    EXPECT_EQ(many.phase(k).duration, one.phase(k).duration);
+    EXPECT_EQ(many.phase(k).jerk, one.phase(k).jerk);
+  }
+}
+
+TEST(ProfileTest, AppendingManyPhasesStopsWhenFull) {
+  double durations[Profile::kMaxPhases + 3], jerks[Profile::kMaxPhases + 3];
+  for (int i = 0; i < Profile::kMaxPhases + 3; ++i) {
+    durations[i] = 0.1;
+    jerks[i] = i % 2 ? 1.0 : -1.0;
+  }
+  Profile p;
+  EXPECT_FALSE(p.append(durations, jerks, Profile::kMaxPhases + 3));
+  EXPECT_EQ(p.phase_count(), Profile::kMaxPhases);
+  // Zero-duration phases beyond a full profile are dropped, as one by one.
+  const double zero[2] = {0.0, -1.0};
+  EXPECT_TRUE(p.append(zero, jerks, 2));
+}
+
 TEST(ProfileTest, BrakePhaseCountIsBoundedByThePhases) {
   Profile p = three_phase();
   p.set_brake_phase_count(1);

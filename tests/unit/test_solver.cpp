@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "softmotion/solver/solver.hpp"
+#include "support/random_problems.hpp"
 #include "support/reference.hpp"
 
 namespace softmotion {
@@ -64,6 +66,34 @@ TEST(SolverTest, RestToRestClosedFormAgreesWithTheGeneralSolverBackwardsAndAsymm
     ASSERT_EQ(solve_rest_to_rest(1.0, target, l, times, closed), Result::Finished) << target;
     EXPECT_NEAR(closed.duration(), general.duration(), 1e-10) << target;
     EXPECT_TRUE(ProfileIsValid(closed, p)) << target;
+  }
+}
+
+// solve_min_time answers rest-to-rest problems by the closed form alone (a lane
+// before the general set-up); with a duration set requested the general
+// enumeration runs instead. Over random limits, asymmetric ones and forward-only
+// axes, and displacements from 1e-6 to 1e3 (every regime of the closed form:
+// cruise, both halves with and without an acceleration hold, one of each), both
+// give the same duration and the lane's profile is valid.
+TEST(SolverTest, RestToRestLaneAgreesWithTheGeneralEnumeration) {
+  const std::uint64_t seed = testing::test_seed();
+  testing::Rng rng(seed);
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  for (int k = 0; k < 20000; ++k) {
+    AxisLimits l = testing::random_limits(rng, true, 0.1, 10.0);
+    if (rng.chance(0.1)) l.min_velocity = 0;  // forward-only
+    const double start = rng.uniform(-10, 10);
+    const double D = (rng.chance(0.5) ? 1 : -1) * rng.log_uniform(1e-6, 1e3);
+    const AxisProblem p = problem({start, 0, 0}, {start + D, 0, 0}, l);
+    Profile lane, general;
+    DurationSet set;
+    const Result rl = solve_min_time(p, lane);
+    const Result rg = solve_min_time(p, general, &set);
+    ASSERT_EQ(rl, rg) << testing::describe_problem(p);
+    if (rl != Result::Finished) continue;
+    EXPECT_NEAR(lane.duration(), general.duration(), 1e-9 * std::fmax(1.0, general.duration()))
+        << testing::describe_problem(p);
+    ASSERT_TRUE(ProfileIsValid(lane, p)) << testing::describe_problem(p);
   }
 }
 

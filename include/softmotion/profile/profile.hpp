@@ -71,6 +71,35 @@ class Profile {
     return true;
   }
 
+  /// Append `count` phases (durations[i], jerks[i]) as `append` would one by one.
+  /// Faster for a whole profile: the running state stays in registers instead of
+  /// being read back from the slot just written (a store-forwarding stall per
+  /// phase). Returns false, with the phases that fitted appended, when full.
+  constexpr bool append(const double* durations, const double* jerks, int count) noexcept {
+    State s = s_[n_];
+    double t = t_[n_];
+    int n = n_;
+    bool fitted = true;
+    for (int i = 0; i < count; ++i) {
+      const double d = durations[i];
+      if (!(d > 0.0)) continue;
+      if (n >= kMaxPhases) {
+        fitted = false;
+        break;
+      }
+      const double jk = jerks[i];
+      s = integrate(s, d, jk);
+      t += d;
+      j_[n] = jk;
+      d_[n] = d;
+      t_[n + 1] = t;
+      s_[n + 1] = s;
+      ++n;
+    }
+    n_ = n;
+    return fitted;
+  }
+
   /// Declare the first `count` phases as the brake pre-profile (ALGORITHM.md §5).
   constexpr void set_brake_phase_count(int count) noexcept { n_brake_ = count < n_ ? count : n_; }
 

@@ -64,6 +64,17 @@ namespace detail {
                                                                 DurationSet* durations = nullptr) noexcept;
 [[nodiscard]] SOFTMOTION_API Result solve_for_duration_prevalidated(const AxisProblem& problem, double duration,
                                                                     Profile& profile) noexcept;
+/// solve_velocity and solve_velocity_for_duration for a velocity-interface axis
+/// whose AxisProblem (target position = current position) `validate` has accepted.
+[[nodiscard]] SOFTMOTION_API Result solve_velocity_prevalidated(const State& current, double target_velocity,
+                                                                double target_acceleration, const AxisLimits& limits,
+                                                                Profile& profile,
+                                                                DurationSet* durations = nullptr) noexcept;
+[[nodiscard]] SOFTMOTION_API Result solve_velocity_for_duration_prevalidated(const State& current,
+                                                                             double target_velocity,
+                                                                             double target_acceleration,
+                                                                             const AxisLimits& limits, double duration,
+                                                                             Profile& profile) noexcept;
 }  // namespace detail
 
 /// Velocity interface (paper §IV-B, ALGORITHM.md §4.3): the time-optimal motion

@@ -255,22 +255,24 @@ template <int N>
   auto velocity_axis = [&](int i) noexcept { return in.interface_of(i) == ControlInterface::Velocity; };
   // validate(in) checked every axis problem; the norm limits change the limits after that.
   const bool validated = !norm_per_axis;
-  auto solve_optimal = [&](int i, Profile& prof, DurationSet* want) noexcept {
-    const AxisProblem ap = problem_of(i);
+  auto solve_optimal = [&](int i, const AxisProblem& ap, Profile& prof, DurationSet* want) noexcept {
     if (velocity_axis(i)) {
-      return solve_velocity(ap.current, ap.target.velocity, ap.target.acceleration, ap.limits, prof, want);
+      return validated ? detail::solve_velocity_prevalidated(ap.current, ap.target.velocity, ap.target.acceleration,
+                                                             ap.limits, prof, want)
+                       : solve_velocity(ap.current, ap.target.velocity, ap.target.acceleration, ap.limits, prof, want);
     }
     return validated ? detail::solve_min_time_prevalidated(ap, prof, want) : solve_min_time(ap, prof, want);
   };
   // A profile of exactly Ti for axis i (its optimum when Ti is its own minimum).
   auto solve_at = [&](int i, double Ti) noexcept {
     Profile& prof = Access::profile(traj, i);
-    if (lasts(Access::min_durations(traj)[i], Ti)) {
-      return solve_optimal(i, prof, nullptr);
-    }
     const AxisProblem ap = problem_of(i);
+    if (lasts(Access::min_durations(traj)[i], Ti)) return solve_optimal(i, ap, prof, nullptr);
     if (velocity_axis(i)) {
-      return solve_velocity_for_duration(ap.current, ap.target.velocity, ap.target.acceleration, ap.limits, Ti, prof);
+      return validated ? detail::solve_velocity_for_duration_prevalidated(ap.current, ap.target.velocity,
+                                                                          ap.target.acceleration, ap.limits, Ti, prof)
+                       : solve_velocity_for_duration(ap.current, ap.target.velocity, ap.target.acceleration,
+                                                     ap.limits, Ti, prof);
     }
     return validated ? detail::solve_for_duration_prevalidated(ap, Ti, prof) : solve_for_duration(ap, Ti, prof);
   };
@@ -279,7 +281,7 @@ template <int N>
   // contains(T) is true exactly when step 2 succeeds (tests/property).
   auto ensure_set = [&](int i) noexcept {
     Profile scratch;
-    const Result r = solve_optimal(i, scratch, &Access::set(traj, i));
+    const Result r = solve_optimal(i, problem_of(i), scratch, &Access::set(traj, i));
     Access::set_known(traj, i, r == Result::Finished);
     return r;
   };
@@ -296,7 +298,7 @@ template <int N>
     Profile& prof = Access::profile(traj, i);
     DurationSet& set = Access::set(traj, i);
     DurationSet* want = all_sets && !at_rest ? &set : nullptr;
-    const Result r = solve_optimal(i, prof, want);
+    const Result r = solve_optimal(i, ap, prof, want);
     if (r != Result::Finished) return fail(r, Field::TargetPosition, i, ap.target.position);
     if (!want) set = DurationSet{prof.duration(), 0, {}};
     Access::set_known(traj, i, want != nullptr || at_rest);
