@@ -50,33 +50,56 @@ bool check_limits_and_integrate(Candidate& c, const Problem1& q, const Tolerance
 }
 
 namespace {
-// Distance the candidate travels (|v| integrated; the velocity extremum of a phase
-// is bounded by its ends and the interior extremum, so this slightly overestimates).
-double distance_travelled(const Candidate& c, const Problem1& q) noexcept {
-  double d = 0, v = q.v0, a = q.a0;
+// The rounding a candidate's double-precision end state may carry (tolerance.hpp,
+// kTravelRelative, and the tests' reference checker): a part of the distance and
+// of the velocity change travelled, and of each acceleration change Δ_k times the
+// time it persists, (T - τ_k) on the velocity and (T - τ_k)²/2 on the position.
+// (The velocity extremum of a phase is bounded by its ends and the interior
+// extremum, so the distance slightly overestimates.)
+struct Carried {
+  double position = 0, velocity = 0;
+};
+Carried carried_rounding(const Candidate& c, const Problem1& q) noexcept {
+  double d = 0, vtravel = 0, drift = 0, v = q.v0, a = q.a0, T = 0;
+  double s0 = 0, s1 = 0, s2 = 0;
   for (int i = 0; i < c.n; ++i) {
     const double t = c.t[i], jk = c.jerk[i];
     const double v1 = v + t * (a + t * (0.5 * jk));
     double peak = std::fmax(std::fabs(v), std::fabs(v1));
     if (jk != 0 && -a / jk > 0 && -a / jk < t) peak = std::fmax(peak, std::fabs(v - 0.5 * a * a / jk));
     d += peak * t;
+    drift += vtravel * t;
+    const double a1 = a + t * jk;
+    vtravel += 0.5 * (std::fabs(a) + std::fabs(a1)) * t;
+    T += t;
+    const double da = std::fabs(jk) * t;
+    s0 += da;
+    s1 += da * T;
+    s2 += da * T * T;
     v = v1;
-    a += t * jk;
+    a = a1;
   }
-  return d;
+  Carried r;
+  r.velocity = tolerance::kTravelRelative * (vtravel + std::fmax(0.0, T * s0 - s1));
+  r.position = tolerance::kTravelRelative * (d + drift + std::fmax(0.0, 0.5 * (T * T * s0 - 2 * T * s1 + s2)));
+  return r;
 }
 }  // namespace
 
 bool is_valid(Candidate& c, const Problem1& q, const Tolerances& tol) noexcept {
   if (!check_limits_and_integrate(c, q, tol)) return false;
-  if (!(std::fabs(c.end_v - q.vf) <= tol.v && std::fabs(c.end_a - q.af) <= tol.a)) return false;
-  const double ep = std::fabs(c.end_p - q.D);
-  if (ep <= tol.p) return true;
-  // Rounding grows with the distance travelled (tolerance::kTravelRelative): a motion
-  // that goes 5e5 out and comes back to D = 0 cannot end within 1e-8 absolute (86
-  // ulps of its largest position); fuzzing found no candidate at all for one (start
-  // at v_min = -1e6, a_max = 1e6, a_min = -1). Only computed when the plain test fails.
-  return ep <= tol.p + tolerance::kTravelRelative * distance_travelled(c, q);
+  if (!(std::fabs(c.end_a - q.af) <= tol.a)) return false;
+  const double ev = std::fabs(c.end_v - q.vf), ep = std::fabs(c.end_p - q.D);
+  if (ev <= tol.v && ep <= tol.p) return true;
+  // Rounding grows with what the motion travels: a motion that goes 5e5 out and
+  // comes back to D = 0 cannot end within 1e-8 absolute (86 ulps of its largest
+  // position; fuzzing found no candidate at all for one, a start at v_min = -1e6,
+  // a_max = 1e6, a_min = -1), and an acceleration ramped from -9.4e4 leaves a
+  // residual of 1e-11 that a cruise of 8e3 s turns into 5e-8 of end velocity
+  // (fuzzing). The same allowance as the tests' checker; only computed when the
+  // plain test fails.
+  const Carried r = carried_rounding(c, q);
+  return ev <= tol.v + r.velocity && ep <= tol.p + r.position;
 }
 
 namespace {

@@ -30,7 +30,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   out.tol = make_tolerances(q, pscale);
   widen_for_start(out.tol, problem.current.velocity, problem.current.acceleration, q.j);
   if (!compute_brake(problem.current.velocity, problem.current.acceleration, out.lim, out.tol, out.brake)) {
-    return Result::ErrorNoSolution;
+    return brake_failure(q, problem.current, problem.target.position, out.brake);
   }
   q.vf = problem.target.velocity;
   q.af = problem.target.acceleration;
@@ -69,7 +69,10 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   return Result::Finished;
 }
 
-bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel) noexcept {
+namespace {
+// reaches_target with the travel terms multiplied by `factor`.
+bool reaches_target_within(const Prepared& pr, const Profile& profile, double extra_travel, bool check_position,
+                           double factor) noexcept {
   double path = extra_travel, velocity_change = 0;
   for (int k = 0; k < profile.phase_count(); ++k) {
     const State& s = profile.phase_start_state(k);
@@ -80,25 +83,52 @@ bool reaches_target(const Prepared& pr, const Profile& profile, double extra_tra
   }
   const State& e = profile.end_state();
   const double pf = pr.start.position + pr.brake.p + pr.q.D;
-  return std::fabs(e.position - pf) <= pr.tol.p + tolerance::kTravelRelative * path &&
-         std::fabs(e.velocity - pr.q.vf) <= pr.tol.v + tolerance::kTravelRelative * velocity_change &&
+  const double k = factor * tolerance::kTravelRelative;
+  return (!check_position || std::fabs(e.position - pf) <= pr.tol.p + k * path) &&
+         std::fabs(e.velocity - pr.q.vf) <= pr.tol.v + k * velocity_change &&
          std::fabs(e.acceleration - pr.q.af) <= pr.tol.a;
 }
+}  // namespace
 
-bool beyond_supported_range(const Problem1& q, double start_velocity, double start_acceleration, double brake_p,
+bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel, bool check_position) noexcept {
+  return reaches_target_within(pr, profile, extra_travel, check_position, 1.0);
+}
+
+bool beyond_supported_range(const Problem1& q, const State& start, double target_position, double brake_p,
                             double brake_duration, double duration) noexcept {
-  // ALGORITHM.md §8: limits in [1e-3, 1e6] (jerk up to 1e9), displacements up to
-  // 1e4, durations up to 1e4 s.
+  // ALGORITHM.md §8 and docs/reliability.md "The supported range": limits in
+  // [1e-3, 1e6] (jerk up to 1e9), positions up to 1e6, displacements, the brake's
+  // travel and the braking distances of the start and target velocities up to 1e4,
+  // durations up to 1e4 s, and a start outside the limits by at most three times
+  // the larger limit's magnitude (the sweeps' brake_start family lies inside).
   auto outside = [](double x, double lo, double hi) { return std::fabs(x) < lo || std::fabs(x) > hi; };
-  return duration > 1e4 || std::fabs(q.D + brake_p) > 1e4 || outside(q.v_max, 1e-3, 1e6) ||
+  const double vs = q.v_max > -q.v_min ? q.v_max : -q.v_min;
+  const double as = q.a_max > -q.a_min ? q.a_max : -q.a_min;
+  // Every motion that stops from the start velocity, or starts from rest toward the
+  // target velocity, travels at least v²/(2 a) at the acceleration limit that does it.
+  auto braking = [](double v, double a_up, double a_down) { return v * v / (2 * (v > 0 ? -a_down : a_up)); };
+  const double travel = braking(start.velocity, q.a_max, q.a_min) + braking(q.vf, -q.a_min, -q.a_max);
+  return duration > 1e4 || travel > 1e4 || std::fabs(q.D + brake_p) > 1e4 || std::fabs(brake_p) > 1e4 || outside(q.v_max, 1e-3, 1e6) ||
          (q.v_min != 0 && outside(q.v_min, 1e-3, 1e6)) || outside(q.a_max, 1e-3, 1e6) || outside(q.a_min, 1e-3, 1e6) ||
-         outside(q.j, 1e-3, 1e9) || std::fabs(start_velocity) > 1e6 || std::fabs(start_acceleration) > 1e6 ||
-         brake_duration > 1e4;
+         outside(q.j, 1e-3, 1e9) || std::fabs(start.position) > 1e6 || std::fabs(target_position) > 1e6 ||
+         start.velocity > q.v_max + 3 * vs || start.velocity < q.v_min - 3 * vs ||
+         start.acceleration > q.a_max + 3 * as || start.acceleration < q.a_min - 3 * as || brake_duration > 1e4;
 }
 
 bool beyond_supported_range(const Prepared& pr, double duration) noexcept {
-  return beyond_supported_range(pr.q, pr.start.velocity, pr.start.acceleration, pr.brake.p, pr.brake.duration,
-                                duration);
+  return beyond_supported_range(pr.q, pr.start, pr.start.position + pr.brake.p + pr.q.D, pr.brake.p,
+                                pr.brake.duration, duration);
+}
+
+Result brake_failure(const Problem1& q, const State& start, double target_position, const Brake& b) noexcept {
+  // compute_brake could not bring the start into the admissible set within the
+  // tolerances. Beyond the supported range that is double precision's limit (a
+  // start whose acceleration, against a small jerk limit, carries it 1e9 past its
+  // velocity limit before it can turn: fuzzing), not a bug.
+  Problem1 r = q;
+  r.D = target_position - start.position - b.p;
+  return beyond_supported_range(r, start, target_position, b.p, b.duration, b.duration) ? Result::ErrorOutOfRange
+                                                                                         : Result::ErrorNoSolution;
 }
 
 Result fallback_failure(const Prepared& pr, double duration) noexcept {
@@ -137,9 +167,13 @@ bool holds_limits(const Prepared& pr, const Profile& profile) noexcept {
 }
 }  // namespace
 
-Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile) noexcept {
+Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile, bool check_position) noexcept {
   if (r != Result::Finished || !beyond_supported_range(pr, profile.duration())) return r;
-  return reaches_target(pr, profile) && holds_limits(pr, profile) ? r : Result::ErrorOutOfRange;
+  // Four times the travel terms, as the tests allow beyond the range: the brake and
+  // the motion after it (or a blend's two extremals) each carry their own rounding.
+  return reaches_target_within(pr, profile, 0, check_position, 4.0) && holds_limits(pr, profile)
+             ? r
+             : Result::ErrorOutOfRange;
 }
 
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept {

@@ -44,7 +44,9 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated = false
 /// call this before returning a profile.
 /// `extra_travel` adds to the distance (a blend inherits the rounding of the two
 /// extremal profiles it combines, which may travel far more than the blend itself).
-bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel = 0) noexcept;
+/// `check_position` false: the velocity interface, whose end position is free.
+bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel = 0,
+                    bool check_position = true) noexcept;
 
 /// The code for a fall-back that cannot reach the target within the tolerances:
 /// ErrorOutOfRange when the problem or the motion (`duration` [s], 0 if unknown)
@@ -57,8 +59,14 @@ Result fallback_failure(const Prepared& pr, double duration) noexcept;
 bool beyond_supported_range(const Prepared& pr, double duration) noexcept;
 /// The same from the parts of a Prepared (q after the brake of displacement
 /// `brake_p` and duration `brake_duration` [s]).
-bool beyond_supported_range(const Problem1& q, double start_velocity, double start_acceleration, double brake_p,
+bool beyond_supported_range(const Problem1& q, const State& start, double target_position, double brake_p,
                             double brake_duration, double duration) noexcept;
+
+/// The code for a start that compute_brake could not bring into the admissible set
+/// (the limits of q, the failed brake b): ErrorOutOfRange beyond the supported
+/// range, ErrorNoSolution (a bug) inside it. For the velocity interface pass the
+/// start position as the target.
+Result brake_failure(const Problem1& q, const State& start, double target_position, const Brake& b) noexcept;
 
 /// The last word on a Finished answer beyond the supported range: there the closed
 /// forms' candidates, checked in their own relative arithmetic, may differ from the
@@ -66,7 +74,7 @@ bool beyond_supported_range(const Problem1& q, double start_velocity, double sta
 /// off its target), so the stored states are checked and ErrorOutOfRange replaces
 /// a profile that misses it or breaks a limit. Inside the range `r` passes
 /// unchanged (no cost).
-Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile) noexcept;
+Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile, bool check_position = true) noexcept;
 
 /// Profile = brake phases followed by the candidate's phases.
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept;

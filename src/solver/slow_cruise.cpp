@@ -64,6 +64,16 @@ bool level_of(const Candidate& c, const Problem1& q, double& v) noexcept {
   return false;
 }
 
+// The profile of a level: pulse, cruise, pulse; false unless valid.
+bool level_candidate(const Problem1& q, const Level& m, const Tolerances& tol, Candidate& out) noexcept {
+  out.n = 0;
+  out.family = Family::SlowCruise;
+  for (int i = 0; i < 3; ++i) out.push(m.p1.t[i], m.p1.jerk[i]);
+  out.push(m.tc > 0 ? m.tc : 0.0, 0.0);
+  for (int i = 0; i < 3; ++i) out.push(m.p2.t[i], m.p2.jerk[i]);
+  return is_valid(out, q, tol);
+}
+
 // Safeguarded Newton on dist(v_c) = D inside a bracket a.v < b.v with
 // dist(a) <= D <= dist(b). The derivative is exact and cheap: lengthening the
 // cruise level by dv moves the end of pulse 1 and the start of pulse 2, and
@@ -98,12 +108,7 @@ bool solve_level(const Problem1& q, double T, const Level& a, const Level& b, co
     v = next;
   }
   if (m.tc < tc_tol) return false;  // the root lies where the pulses overlap
-  out.n = 0;
-  out.family = Family::SlowCruise;
-  for (int i = 0; i < 3; ++i) out.push(m.p1.t[i], m.p1.jerk[i]);
-  out.push(m.tc > 0 ? m.tc : 0.0, 0.0);
-  for (int i = 0; i < 3; ++i) out.push(m.p2.t[i], m.p2.jerk[i]);
-  return is_valid(out, q, tol);
+  return level_candidate(q, m, tol, out);
 }
 
 }  // namespace
@@ -121,6 +126,12 @@ bool slow_cruise(const Problem1& q, double T, const Candidate& lo, const Candida
 bool slow_cruise_within_limits(const Problem1& q, double T, const Tolerances& tol, Candidate& out) noexcept {
   Level a, b;
   evaluate(q, T, q.v_min, a);
+  // A forward-only axis whose target lies within the position tolerance of where
+  // stopping leaves it: stop, wait at rest and go on (the level v_c = 0) reaches it
+  // at every T from the two pulses' durations on, whatever the wait. The strict
+  // bracket below refused such a target 5e-13 behind the stop at every duration
+  // while the duration set (rightly) took them all (fuzzing).
+  if (q.v_min == 0 && a.tc >= 0 && std::fabs(a.dist - q.D) <= tol.p && level_candidate(q, a, tol, out)) return true;
   evaluate(q, T, q.v_max, b);
   // Without the extremals the bracket ends need not be valid profiles: only the
   // root is checked. Converging to the strict feasibility level keeps the answer

@@ -156,8 +156,17 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
     if (detail::is_valid(c, q, pr.tol)) {
       detail::build_profile(pr, c, profile);
       if (durations) {
-        *durations = DurationSet{};
+        // The pulse is the only extremal; whether longer durations are feasible
+        // (a forward-only axis that cannot wait: fuzzing) is decided as for any set.
+        detail::CandidateList single;
+        single.n = 0;
+        single.add(c);
+        detail::fill_duration_set(pr, single, *durations);
+        *durations = durations->shifted(pr.brake.duration);
         durations->t_min = profile.duration();
+        if (durations->n_blocked > 0 && durations->blocked[0].lo < durations->t_min) {
+          durations->blocked[0].lo = durations->t_min;
+        }
       }
       return Result::Finished;
     }
@@ -216,7 +225,7 @@ bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& res
     result = Result::ErrorPositionUnreachable;
     return true;
   }
-  if (detail::beyond_supported_range(q, 0, 0, 0, 0, c.duration)) return false;
+  if (detail::beyond_supported_range(q, s, f.position, 0, 0, c.duration)) return false;
   profile.reset(s);
   profile.append(c.t, c.jerk, c.n);
   result = Result::Finished;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "families.hpp"
+#include "prepared.hpp"
 #include "softmotion/solver/solver.hpp"
 #include "validate_internal.hpp"
 #include "velocity_step2.hpp"
@@ -31,7 +32,9 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
   q.j = lim.j;
   out.tol = make_tolerances(q, std::fabs(current.position));
   widen_for_start(out.tol, current.velocity, current.acceleration, q.j);
-  if (!compute_brake(current.velocity, current.acceleration, lim, out.tol, out.brake)) return Result::ErrorNoSolution;
+  if (!compute_brake(current.velocity, current.acceleration, lim, out.tol, out.brake)) {
+    return brake_failure(q, current, current.position, out.brake);
+  }
   q.D = 0;
   q.vf = vf;
   q.af = af;
@@ -54,6 +57,19 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
     q.a0 = corner.a;
   }
   return Result::Finished;
+}
+
+Result check_velocity_beyond_range(const State& start, const VelocityPrepared& vp, Result r,
+                                   const Profile& profile) noexcept {
+  if (r != Result::Finished) return r;
+  Prepared pr;
+  pr.start = start;
+  pr.brake = vp.brake;
+  pr.q = vp.q;
+  pr.q.D = -vp.brake.p;  // the target position is the start's: only the travel counts
+  pr.lim = Lim{vp.q.v_max, vp.q.v_min, vp.q.a_max, vp.q.a_min, vp.q.j};
+  pr.tol = vp.tol;
+  return check_beyond_range(pr, r, profile, false);
 }
 
 void build_velocity_profile(const State& start, const Brake& brake, const Candidate& c, Profile& profile) noexcept {
@@ -85,7 +101,7 @@ Result velocity_min_time(const State& current, double target_velocity, double ta
     *durations = durations->shifted(vp.brake.duration);
     durations->t_min = profile.duration();  // exactly the returned profile's duration
   }
-  return Result::Finished;
+  return check_velocity_beyond_range(current, vp, Result::Finished, profile);
 }
 }  // namespace
 
@@ -102,12 +118,14 @@ Result solve_velocity(const State& current, double target_velocity, double targe
 
 Result critical_length(const State& current, double target_velocity, double target_acceleration,
                        const AxisLimits& limits, double& length) noexcept {
-  detail::VelocityPrepared vp;
-  const Result r = detail::prepare_velocity(current, target_velocity, target_acceleration, limits, vp);
+  // The displacement of the velocity-interface profile as it is stored (the same
+  // answer as brake + pulse displacement, but also where a start far outside the
+  // limits makes the two sums round differently: fuzzing).
+  Profile profile;
+  const Result r = detail::velocity_min_time(current, target_velocity, target_acceleration, limits, profile, nullptr,
+                                             false);
   if (r != Result::Finished) return r;
-  detail::Pulse pulse;
-  detail::velocity_pulse(vp.q.a0, vp.q.v0, vp.q.af, vp.q.vf, vp.q.a_max, vp.q.a_min, vp.q.j, pulse);
-  length = vp.brake.p + pulse.displacement;
+  length = profile.end_state().position - current.position;
   return Result::Finished;
 }
 

@@ -243,7 +243,7 @@ Result velocity_at_duration(const State& current, double target_velocity, double
   detail::Candidate c;
   if (!detail::velocity_for_duration(vp.q, T, vp.tol, c)) return Result::ErrorDurationInfeasible;
   detail::build_velocity_profile(current, vp.brake, c, profile);
-  return Result::Finished;
+  return detail::check_velocity_beyond_range(current, vp, Result::Finished, profile);
 }
 }  // namespace
 

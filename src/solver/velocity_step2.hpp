@@ -19,6 +19,11 @@ struct VelocityPrepared {
 Result prepare_velocity(const State& current, double vf, double af, const AxisLimits& L, VelocityPrepared& out,
                         bool validated = false) noexcept;
 
+/// The last word on a Finished velocity-interface answer beyond the supported range
+/// (check_beyond_range without the end position, which is free).
+Result check_velocity_beyond_range(const State& start, const VelocityPrepared& vp, Result r,
+                                   const Profile& profile) noexcept;
+
 /// Profile = brake phases then the candidate's phases.
 void build_velocity_profile(const State& start, const Brake& brake, const Candidate& c, Profile& profile) noexcept;
 

@@ -108,17 +108,29 @@ inline Travel travel(const Profile& prof) noexcept {
   return t;
 }
 
-/// ALGORITHM.md §8: limits in [1e-3, 1e6] (jerk up to 1e9; min_velocity may be 0),
-/// displacements up to 1e4, durations up to 1e4 s; start and target velocities and
-/// accelerations within 1e6. Positions may lie anywhere up to kMaxMagnitude (the
-/// tolerances scale with them).
+/// The supported range of docs/reliability.md (ALGORITHM.md §8 as the floor):
+/// limits in [1e-3, 1e6] (jerk up to 1e9; min_velocity may be 0), positions up to
+/// 1e6, displacements up to 1e4, durations up to 1e4 s, braking distances of the
+/// start and target velocities up to 1e4; a start within the limits or outside
+/// them by at most three times the larger limit's magnitude, targets within 1e6.
+/// The same bounds as the solver's own (src/solver/prepared.cpp), written out
+/// independently.
 inline bool in_supported_range(const AxisProblem& p, double duration, bool check_position = true) noexcept {
   const AxisLimits& l = p.limits;
   auto within = [](double x, double lo, double hi) { return std::fabs(x) >= lo && std::fabs(x) <= hi; };
-  return within(l.max_velocity, 1e-3, 1e6) && (l.min_velocity == 0 || within(l.min_velocity, 1e-3, 1e6)) &&
+  const double vs = std::fmax(l.max_velocity, -l.min_velocity), as = std::fmax(l.max_acceleration, -l.min_acceleration);
+  const State& s = p.current;
+  // Braking distances at the acceleration limits: stopping from the start velocity,
+  // and reaching the target velocity from rest.
+  const double stop = s.velocity * s.velocity / (2 * (s.velocity > 0 ? -l.min_acceleration : l.max_acceleration));
+  const double vf = p.target.velocity;
+  const double start = vf * vf / (2 * (vf > 0 ? l.max_acceleration : -l.min_acceleration));
+  return stop + start <= 1e4 && within(l.max_velocity, 1e-3, 1e6) && (l.min_velocity == 0 || within(l.min_velocity, 1e-3, 1e6)) &&
          within(l.max_acceleration, 1e-3, 1e6) && within(l.min_acceleration, 1e-3, 1e6) &&
-         within(l.max_jerk, 1e-3, 1e9) && (!check_position || std::fabs(p.target.position - p.current.position) <= 1e4) &&
-         std::fabs(p.current.velocity) <= 1e6 && std::fabs(p.current.acceleration) <= 1e6 &&
+         within(l.max_jerk, 1e-3, 1e9) && (!check_position || std::fabs(p.target.position - s.position) <= 1e4) &&
+         std::fabs(s.position) <= 1e6 && (!check_position || std::fabs(p.target.position) <= 1e6) &&
+         s.velocity <= l.max_velocity + 3 * vs && s.velocity >= l.min_velocity - 3 * vs &&
+         s.acceleration <= l.max_acceleration + 3 * as && s.acceleration >= l.min_acceleration - 3 * as &&
          std::fabs(p.target.velocity) <= 1e6 && std::fabs(p.target.acceleration) <= 1e6 && duration <= 1e4;
 }
 
@@ -140,6 +152,20 @@ inline bool out_of_range_allowed(const AxisProblem& p) noexcept {
   Profile prof;
   for (double T = 1e4; T >= 10; T *= 0.5) {
     if (solve_for_duration(p, T, prof) == Result::Finished) return false;
+  }
+  return true;
+}
+
+/// out_of_range_allowed for the velocity interface (p.target.position ignored):
+/// beyond the supported range, or no profile at any probe duration up to 1e4 s.
+inline bool velocity_out_of_range_allowed(const AxisProblem& p) noexcept {
+  if (!in_supported_range(p, 0, false)) return true;
+  Profile prof;
+  for (double T = 1e4; T >= 10; T *= 0.5) {
+    if (solve_velocity_for_duration(p.current, p.target.velocity, p.target.acceleration, p.limits, T, prof) ==
+        Result::Finished) {
+      return false;
+    }
   }
   return true;
 }

@@ -5,13 +5,15 @@
 // Checked on every input:
 //  * an invalid input gets exactly validate()'s code, with a message naming the field;
 //  * a valid one gets Finished, ErrorPositionUnreachable on a forward-only axis, or
-//    ErrorOutOfRange only beyond the supported range (ALGORITHM.md §8);
+//    ErrorOutOfRange only beyond the supported range (docs/reliability.md; the
+//    velocity interface likewise);
 //  * a profile is finite and valid (limits at dense samples and at the velocity
 //    extrema, end state within core/tolerance.hpp; beyond the supported range as
 //    at_time evaluates it, fuzz_check.hpp), the same with and without the
 //    duration set, and the duration set is well-formed with t_min = the optimum;
 //  * the velocity interface has at most 3 phases after the brake, and the critical
 //    length is the displacement of its profile.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -38,6 +40,21 @@ void position_interface(const AxisProblem& p) {
     if (!m.empty()) finding(m, in);
     return;
   }
+  // Beyond the supported range the contract is a valid profile or a clear code:
+  // the enumeration (with the set) and the closed form (without) may each give
+  // either, and time-optimality is not promised out there.
+  const bool in_range = in_supported_range(p, std::fmax(with_set.duration(), alone.duration()));
+  if (!in_range && r != r0 && (r == Result::ErrorOutOfRange || r0 == Result::ErrorOutOfRange)) {
+    if (r == Result::Finished) {
+      const std::string e = profile_problem(with_set, p);
+      if (!e.empty()) finding("profile (with duration set): " + e, in);
+    }
+    if (r0 == Result::Finished) {
+      const std::string e = profile_problem(alone, p);
+      if (!e.empty()) finding("profile: " + e, in);
+    }
+    return;
+  }
   if (r != r0) finding(std::string("with the duration set ") + to_string(r) + ", without " + to_string(r0), in);
   if (r == Result::ErrorPositionUnreachable) {
     if (p.limits.min_velocity != 0) finding("error_position_unreachable on an axis that may move backwards", in);
@@ -49,7 +66,7 @@ void position_interface(const AxisProblem& p) {
   if (!e.empty()) finding("profile (with duration set): " + e, in);
   e = profile_problem(alone, p);
   if (!e.empty()) finding("profile: " + e, in);
-  if (!close(alone.duration(), with_set.duration())) {
+  if (in_range && !close(alone.duration(), with_set.duration())) {
     finding("optimum " + number(alone.duration()) + " without the duration set, " + number(with_set.duration()) +
                 " with it",
             in);
@@ -78,6 +95,7 @@ void velocity_interface(const AxisProblem& p0) {
     if (!m.empty()) finding(m, in);
     return;
   }
+  if (r == Result::ErrorOutOfRange && rl == r && velocity_out_of_range_allowed(p)) return;
   if (r != Result::Finished || rl != Result::Finished) {
     finding(std::string("valid input: solve_velocity ") + to_string(r) + ", critical_length " + to_string(rl), in);
   }
@@ -88,8 +106,11 @@ void velocity_interface(const AxisProblem& p0) {
   }
   e = duration_set_problem(ds, prof.duration());
   if (!e.empty()) finding("duration set: " + e, in);
-  // The critical length is the displacement of the velocity-interface motion.
-  const double moved = testing::integrate_independently(prof).position - p.current.position;
+  // The critical length is the displacement of the velocity-interface motion
+  // (beyond the supported range as the stored states give it, as own_arithmetic_problem).
+  const double moved = (in_supported_range(p, prof.duration(), false) ? testing::integrate_independently(prof).position
+                                                                       : prof.end_state().position) -
+                       p.current.position;
   // The displacement is a difference of everything travelled (rounding kTravelRelative
   // of the path, and of the velocity change times the duration: reference.cpp).
   const Travel tr = travel(prof);

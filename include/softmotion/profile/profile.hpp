@@ -31,9 +31,10 @@ struct PositionExtrema {
 ///
 /// A time-optimal profile has at most 7 phases (paper §III-A.2), plus up to 2
 /// brake phases in front when the start state is outside the limits
-/// (ALGORITHM.md §5; exceptional limit sets with a velocity range narrower than
-/// a²/(2 j_max) need 3). Fixed-duration profiles that blend two extremal
-/// profiles (docs/math/step2.md) may need up to 13 phases.
+/// (ALGORITHM.md §5; a start beyond both a velocity and an acceleration limit, or
+/// limit sets with a velocity range narrower than a²/(2 j_max), need up to 4).
+/// Fixed-duration profiles that blend two extremal profiles (docs/math/step2.md)
+/// may need up to 13 phases.
 ///
 /// Class invariant: the state at the start of every phase is the exact
 /// integration of the previous phases (stored once, so `at_time` evaluates a
@@ -41,9 +42,11 @@ struct PositionExtrema {
 /// The profile holds no heap memory; copying it is a memcpy.
 class Profile {
  public:
-  /// Capacity: 7 phases of a seven-segment motion, 2 of a brake, and room for a
-  /// blend of two extremal profiles (step 2).
-  static constexpr int kMaxPhases = 16;
+  /// Capacity: a brake of up to 4 phases (a start beyond both a velocity and an
+  /// acceleration limit) followed by the blend of two 7-phase extremal profiles,
+  /// which has up to 13 (step 2). With 16, a blend after a 4-phase brake did not
+  /// fit and step 2 refused a feasible duration (the long sweeps, brake_start).
+  static constexpr int kMaxPhases = 17;
 
   /// Empty profile at rest at position 0.
   constexpr Profile() noexcept = default;
