@@ -69,10 +69,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   return Result::Finished;
 }
 
-namespace {
-// reaches_target with the travel terms multiplied by `factor`.
-bool reaches_target_within(const Prepared& pr, const Profile& profile, double extra_travel, bool check_position,
-                           double factor) noexcept {
+bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel, bool check_position) noexcept {
   double path = extra_travel, velocity_change = 0;
   for (int k = 0; k < profile.phase_count(); ++k) {
     const State& s = profile.phase_start_state(k);
@@ -83,15 +80,9 @@ bool reaches_target_within(const Prepared& pr, const Profile& profile, double ex
   }
   const State& e = profile.end_state();
   const double pf = pr.start.position + pr.brake.p + pr.q.D;
-  const double k = factor * tolerance::kTravelRelative;
-  return (!check_position || std::fabs(e.position - pf) <= pr.tol.p + k * path) &&
-         std::fabs(e.velocity - pr.q.vf) <= pr.tol.v + k * velocity_change &&
+  return (!check_position || std::fabs(e.position - pf) <= pr.tol.p + tolerance::kTravelRelative * path) &&
+         std::fabs(e.velocity - pr.q.vf) <= pr.tol.v + tolerance::kTravelRelative * velocity_change &&
          std::fabs(e.acceleration - pr.q.af) <= pr.tol.a;
-}
-}  // namespace
-
-bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel, bool check_position) noexcept {
-  return reaches_target_within(pr, profile, extra_travel, check_position, 1.0);
 }
 
 bool beyond_supported_range(const Problem1& q, const State& start, double target_position, double brake_p,
@@ -167,13 +158,39 @@ bool holds_limits(const Prepared& pr, const Profile& profile) noexcept {
 }
 }  // namespace
 
+namespace {
+// The end state of the stored states against the target, as docs/reliability.md
+// states the contract beyond the range: the tolerances of core/tolerance.hpp scaled
+// by the end points and limits, plus four times kTravelRelative of the distance and
+// of the velocity change travelled (the brake and the motion after it, or a blend's
+// two extremals, each carry their own rounding). Not the solver's working
+// tolerances, which a long brake widens (fuzzing: 5e-7 off with 3e-7 allowed).
+bool stored_states_reach_target(const Prepared& pr, const Profile& profile, bool check_position) noexcept {
+  double path = 0, vtravel = 0;
+  for (int k = 0; k < profile.phase_count(); ++k) {
+    const State& s = profile.phase_start_state(k);
+    const State& e = profile.phase_start_state(k + 1);
+    const double d = profile.phase(k).duration;
+    path += std::fmax(std::fabs(e.position - s.position), 0.5 * (std::fabs(s.velocity) + std::fabs(e.velocity)) * d);
+    vtravel += std::fmax(std::fabs(e.velocity - s.velocity),
+                         0.5 * (std::fabs(s.acceleration) + std::fabs(e.acceleration)) * d);
+  }
+  const Problem1& q = pr.q;
+  const double pf = pr.start.position + pr.brake.p + q.D;
+  const double vs = std::fmax(q.v_max, -q.v_min), as = std::fmax(q.a_max, -q.a_min);
+  const double tp = tolerance::scaled(tolerance::kPosition, std::fmax(std::fabs(pr.start.position), std::fabs(pf))) +
+                    4 * tolerance::kTravelRelative * path;
+  const double tv = tolerance::scaled(tolerance::kVelocity, vs) + 4 * tolerance::kTravelRelative * vtravel;
+  const State& e = profile.end_state();
+  return (!check_position || std::fabs(e.position - pf) <= tp) && std::fabs(e.velocity - q.vf) <= tv &&
+         std::fabs(e.acceleration - q.af) <= tolerance::scaled(tolerance::kAcceleration, as);
+}
+}  // namespace
+
 Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile, bool check_position) noexcept {
   if (r != Result::Finished || !beyond_supported_range(pr, profile.duration())) return r;
-  // Four times the travel terms, as the tests allow beyond the range: the brake and
-  // the motion after it (or a blend's two extremals) each carry their own rounding.
-  return reaches_target_within(pr, profile, 0, check_position, 4.0) && holds_limits(pr, profile)
-             ? r
-             : Result::ErrorOutOfRange;
+  return stored_states_reach_target(pr, profile, check_position) && holds_limits(pr, profile) ? r
+                                                                                             : Result::ErrorOutOfRange;
 }
 
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept {
@@ -197,8 +214,17 @@ bool reachable_range(const Prepared& pr, double T, Candidate& lo, Candidate& hi)
   return true;
 }
 
+bool hold_for(const Problem1& q, double T, const Tolerances& tol, Candidate& c) noexcept {
+  if (!(std::fabs(q.D) <= 2 * tol.p)) return false;  // (the common case, at once)
+  c.n = 0;
+  c.family = Family::Scaled;
+  c.push(T, 0.0);
+  return is_valid(c, q, tol);
+}
+
 bool feasible_after_brake(const Prepared& pr, double T) noexcept {
   Candidate c;
+  if (hold_for(pr.q, T, pr.tol, c)) return true;
   if (slow_cruise_within_limits(pr.q, T, pr.tol, c)) return true;  // a valid profile of duration T exists
   Candidate lo, hi;
   if (!reachable_range(pr, T, lo, hi)) return false;

@@ -84,6 +84,12 @@ void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noe
 /// of that duration reaches the target velocity and acceleration.
 bool reachable_range(const Prepared& pr, double T, Candidate& lo, Candidate& hi) noexcept;
 
+/// The state held for T with zero jerk, when that alone ends at the target within
+/// the tolerances (a start already at its target, or within rounding of it: a
+/// short T must not need the pulses of a real motion, which a start holding
+/// a = 5e-5 cannot fit into 2e-5 s; fuzzing).
+bool hold_for(const Problem1& q, double T, const Tolerances& tol, Candidate& c) noexcept;
+
 /// True when a valid profile of duration T (after the brake) reaches the target.
 bool feasible_after_brake(const Prepared& pr, double T) noexcept;
 

@@ -88,9 +88,8 @@ bool blend(const Prepared& pr, const Candidate& lo, const Candidate& hi, Profile
 
 bool is_rest_to_rest(const Problem1& q) noexcept { return q.v0 == 0 && q.a0 == 0 && q.vf == 0 && q.af == 0; }
 
-}  // namespace
-
-Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noexcept {
+// Step 2 by the profile shapes (closed forms, the slowing velocity motion, the blend).
+Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profile) noexcept {
   const Problem1& q = pr.q;
   if (T == 0) {
     if (std::fabs(q.D) <= pr.tol.p && std::fabs(q.vf - q.v0) <= pr.tol.v && std::fabs(q.af - q.a0) <= pr.tol.a) {
@@ -165,6 +164,22 @@ Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noex
   }
   profile = blended;
   return Result::Finished;
+}
+
+}  // namespace
+
+Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noexcept {
+  const Result r = shaped_profile_for_duration(pr, T, profile);
+  // None of the shapes, but the start is at its target within the tolerances for
+  // the whole of T: hold it (a forward-only axis 1e-12 past its target at rest has
+  // no closed form; a start holding a = 5e-5 at its target has no room for pulses
+  // in 2e-5 s; fuzzing). feasible_after_brake counts the hold too.
+  Candidate hold;
+  if (r == Result::ErrorDurationInfeasible && hold_for(pr.q, T, pr.tol, hold)) {
+    build_profile(pr, hold, profile);
+    return Result::Finished;
+  }
+  return r;
 }
 
 }  // namespace detail

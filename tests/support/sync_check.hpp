@@ -44,9 +44,12 @@ std::string dump(const Input<N>& in) {
 /// The duration set of axis i computed directly by the one-axis solver (the
 /// reference the synchronisation is checked against; independent of which sets
 /// `calculate` chose to compute).
+/// `norm_per_axis`: the calculation applied norm limits per axis (a Phase request
+/// that fell back to Time: detail::apply_norm_per_axis), so the reference does too.
 template <int N>
-DurationSet reference_set(const Input<N>& in, int i) {
-  const AxisProblem ap = axis_of(in, i);
+DurationSet reference_set(const Input<N>& in, int i, bool norm_per_axis = false) {
+  AxisProblem ap = axis_of(in, i);
+  if (norm_per_axis && in.norm_limits) detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
   Profile prof;
   DurationSet set;
   const Result r = in.interface_of(i) == ControlInterface::Velocity
@@ -143,8 +146,12 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   for (int i = 0; i < axes; ++i) {
     if (detail::synchronised(in, i)) synced.push_back(i);
   }
+  // (For an error the trajectory is not filled: a Phase request with norm limits
+  // that is not a straight line is the per-axis case.)
+  const bool norm_per_axis = r == Result::Finished ? t.norm_limits_per_axis()
+                                                   : in.synchronization == Synchronization::Phase && in.norm_limits;
   std::vector<DurationSet> sets;
-  for (int i = 0; i < axes; ++i) sets.push_back(reference_set(in, i));
+  for (int i = 0; i < axes; ++i) sets.push_back(reference_set(in, i, norm_per_axis));
   if (r == Result::ErrorDurationInfeasible && in.synchronization == Synchronization::None) {
     v.kind = SyncVerdict::NoCommonDuration;  // a forward-only axis that cannot last minimum_duration
     return v;

@@ -60,9 +60,11 @@ inline void apply_norm_per_axis(AxisLimits& l, const NormLimits& nl, int axes) n
 }
 
 /// Smallest k dt >= T, allowing T to exceed k dt by rounding (1e-9 relative).
+/// k = 0 for T = 0: a motion already at its target lasts no period (the fuzzers'
+/// "smaller multiple 0 is common").
 inline double next_multiple(double T, double dt) noexcept {
   const double k = std::ceil(T / dt - 1e-9);
-  return (k < 1 ? 1 : k) * dt;
+  return (k > 0 ? k : 0.0) * dt;
 }
 
 }  // namespace detail
