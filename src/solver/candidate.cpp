@@ -91,6 +91,14 @@ bool is_valid(Candidate& c, const Problem1& q, const Tolerances& tol) noexcept {
   if (!(std::fabs(c.end_a - q.af) <= tol.a)) return false;
   const double ev = std::fabs(c.end_v - q.vf), ep = std::fabs(c.end_p - q.D);
   if (ev <= tol.v && ep <= tol.p) return true;
+  if (ev > tol.v) {
+    // Most candidates of the enumeration that fail, fail here by far: reject them
+    // with a bound of the carried velocity rounding below (|a| <= a_s, |j| <= j)
+    // before the loop that computes it.
+    const double a_s = std::fmax(std::fmax(q.a_max, -q.a_min), std::fmax(std::fabs(q.a0), std::fabs(q.af)));
+    const double T = c.duration;
+    if (ev > tol.v + tolerance::kTravelRelative * T * (a_s + q.j * T)) return false;
+  }
   // Rounding grows with what the motion travels: a motion that goes 5e5 out and
   // comes back to D = 0 cannot end within 1e-8 absolute (86 ulps of its largest
   // position; fuzzing found no candidate at all for one, a start at v_min = -1e6,

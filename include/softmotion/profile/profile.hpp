@@ -44,9 +44,12 @@ class Profile {
  public:
   /// Capacity: a brake of up to 4 phases (a start beyond both a velocity and an
   /// acceleration limit) followed by the blend of two 7-phase extremal profiles,
-  /// which has up to 13 (step 2). With 16, a blend after a 4-phase brake did not
-  /// fit and step 2 refused a feasible duration (the long sweeps, brake_start).
-  static constexpr int kMaxPhases = 17;
+  /// which has up to 13 (step 2): 17. With 16, a blend after a 4-phase brake did
+  /// not fit and step 2 refused a feasible duration (the long sweeps, brake_start).
+  /// 18 rather than 17: with 17 (and 20) the one-axis solve took 50 % longer on
+  /// this machine (measured with `softmotion bench`; the layout of the state array
+  /// matters to the store-to-load forwarding of the phase loop).
+  static constexpr int kMaxPhases = 18;
 
   /// Empty profile at rest at position 0.
   constexpr Profile() noexcept = default;
