@@ -60,8 +60,8 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   }
   after_brake(corner);
   CandidateList a, b;
-  const int na = sorted_candidates(out, a, optimal_type(out.q, out.tol));
-  const int nb = sorted_candidates(corner, b, optimal_type(corner.q, corner.tol));
+  const int na = sorted_candidates(out, a, optimal_type(out.q, out.tol), true);
+  const int nb = sorted_candidates(corner, b, optimal_type(corner.q, corner.tol), true);
   const double inf = std::numeric_limits<double>::infinity();
   const double ta = na > 0 ? out.brake.duration + a.c[0].duration : inf;
   const double tb = nb > 0 ? corner.brake.duration + b.c[0].duration : inf;
@@ -232,7 +232,7 @@ bool feasible_after_brake(const Prepared& pr, double T) noexcept {
   return pr.q.D >= lo.end_p - strict && pr.q.D <= hi.end_p + strict;
 }
 
-int sorted_candidates(const Prepared& pr, CandidateList& list, Types types) noexcept {
+int sorted_candidates(const Prepared& pr, CandidateList& list, Types types, bool best_only) noexcept {
   const Problem1& q = pr.q;
   list.n = 0;
   if (std::fabs(q.D) <= pr.tol.p && std::fabs(q.vf - q.v0) <= pr.tol.v && std::fabs(q.af - q.a0) <= pr.tol.a) {
@@ -244,6 +244,19 @@ int sorted_candidates(const Prepared& pr, CandidateList& list, Types types) noex
     list.add(zero);
   }
   position_candidates(q, pr.tol, list, types);
+  if (best_only) {
+    // The time-optimal profile alone: one pass and at most one copy (a candidate
+    // is 150 bytes, and sorting them by copies cost 10 % of a solve).
+    int best = 0;
+    for (int i = 1; i < list.n; ++i) {
+      if (list.c[i].duration < list.c[best].duration) best = i;
+    }
+    if (list.n > 0) {
+      if (best != 0) list.c[0] = list.c[best];
+      list.n = 1;
+    }
+    return list.n;
+  }
   // Insertion sort by duration (a handful of entries).
   for (int i = 1; i < list.n; ++i) {
     Candidate x = list.c[i];

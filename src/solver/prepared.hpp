@@ -95,7 +95,9 @@ bool feasible_after_brake(const Prepared& pr, double T) noexcept;
 
 /// Step 1 after the brake: every valid extremal candidate, sorted by duration,
 /// near-duplicates removed. Returns the count (0: no closed-form candidate).
-int sorted_candidates(const Prepared& pr, CandidateList& list, Types types = Types::Both) noexcept;
+/// `best_only`: only the shortest candidate is wanted; it is left alone in the list.
+int sorted_candidates(const Prepared& pr, CandidateList& list, Types types = Types::Both,
+                      bool best_only = false) noexcept;
 
 /// Step 2 after the brake, T >= 0. Writes the profile (brake included).
 Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noexcept;

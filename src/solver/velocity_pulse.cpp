@@ -21,8 +21,12 @@ constexpr double kOnLimit = 1e-9;
 
 void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double a_max, double a_min, double j,
                           Pulse& out) noexcept {
+  // One division: the pulse is evaluated inside the slowing-velocity Newton
+  // iterations of step 2, a fifth of a 7-axis calculation, and divisions
+  // dominate its latency.
+  const double ij = 1 / j, half_ij = 0.5 * ij;
   const double dv = v_e - v_s;
-  const double ramp = std::fabs(a_e - a_s) * (a_e + a_s) / (2 * j);
+  const double ramp = std::fabs(a_e - a_s) * (a_e + a_s) * half_ij;
   const double sq = 0.5 * (a_s * a_s + a_e * a_e);
   double peak, hold;
   if (dv >= ramp) {
@@ -41,11 +45,11 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
       const double on_limit = a_max + kOnLimit * (a_max > 1 ? a_max : 1);
       if (peak < a_s && a_s <= on_limit) peak = a_s;
       if (peak < a_e && a_e <= on_limit) peak = a_e;
-      hold = (dv - (2 * peak * peak - a_s * a_s - a_e * a_e) / (2 * j)) / peak;
+      hold = (dv - (2 * peak * peak - a_s * a_s - a_e * a_e) * half_ij) / peak;
     }
-    out.t[0] = (peak - a_s) / j;
+    out.t[0] = (peak - a_s) * ij;
     out.t[1] = hold > 0 ? hold : 0;
-    out.t[2] = (peak - a_e) / j;
+    out.t[2] = (peak - a_e) * ij;
     out.jerk[0] = j;
     out.jerk[1] = 0;
     out.jerk[2] = -j;
@@ -60,11 +64,11 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
       const double on_limit = a_min - kOnLimit * (-a_min > 1 ? -a_min : 1);
       if (peak > a_s && a_s >= on_limit) peak = a_s;
       if (peak > a_e && a_e >= on_limit) peak = a_e;
-      hold = (dv + (2 * peak * peak - a_s * a_s - a_e * a_e) / (2 * j)) / peak;
+      hold = (dv + (2 * peak * peak - a_s * a_s - a_e * a_e) * half_ij) / peak;
     }
-    out.t[0] = (a_s - peak) / j;
+    out.t[0] = (a_s - peak) * ij;
     out.t[1] = hold > 0 ? hold : 0;
-    out.t[2] = (a_e - peak) / j;
+    out.t[2] = (a_e - peak) * ij;
     out.jerk[0] = -j;
     out.jerk[1] = 0;
     out.jerk[2] = j;
@@ -78,7 +82,7 @@ void velocity_pulse(double a_s, double v_s, double a_e, double v_e, double a_max
   velocity_pulse_shape(a_s, v_s, a_e, v_e, a_max, a_min, j, out);
   // The three phases integrated with their known jerks ±j, 0, ∓j: the
   // arithmetic of a loop over out.jerk, without its divisions by 6.
-  const double j0 = out.jerk[0], j6 = j0 / 6.0;
+  const double j0 = out.jerk[0], j6 = j0 * (1.0 / 6.0);
   const double t0 = out.t[0], t1 = out.t[1], t2 = out.t[2];
   double p = t0 * (v_s + t0 * (0.5 * a_s + t0 * j6));
   double v = v_s + t0 * (a_s + t0 * (0.5 * j0));
