@@ -182,7 +182,7 @@ std::string describe(const Validation& v) {
              " before the acceleration returns to zero";
     case Result::ErrorSizeMismatch: return f + " has " + x + " entries, expected " + number(v.bound);
     case Result::ErrorInvalidDuration: return f + " = " + x + " is not a valid duration";
-    case Result::ErrorInvalidControlPeriod: return f + " = " + x + " must be a finite positive period";
+    case Result::ErrorInvalidControlPeriod: return f + " = " + x + " must be a finite positive period of 1e-9 s to 1e6 s";
     case Result::ErrorInvalidOption: return f + " has an invalid value";
     case Result::ErrorInvalidWaypoint: return f + " is invalid (via point " + x + ")";
     case Result::ErrorPositionUnreachable:

@@ -111,6 +111,19 @@ bool beyond_supported_range(const Prepared& pr, double duration) noexcept {
                                 pr.brake.duration, duration);
 }
 
+bool beyond_supported_range(const AxisProblem& p, double duration) noexcept {
+  Problem1 q{};
+  q.v_max = p.limits.max_velocity;
+  q.v_min = p.limits.min_velocity;
+  q.a_max = p.limits.max_acceleration;
+  q.a_min = p.limits.min_acceleration;
+  q.j = p.limits.max_jerk;
+  q.vf = p.target.velocity;
+  q.af = p.target.acceleration;
+  q.D = p.target.position - p.current.position;
+  return beyond_supported_range(q, p.current, p.target.position, 0, 0, duration);
+}
+
 Result brake_failure(const Problem1& q, const State& start, double target_position, const Brake& b) noexcept {
   // compute_brake could not bring the start into the admissible set within the
   // tolerances. Beyond the supported range that is double precision's limit (a

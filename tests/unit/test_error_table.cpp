@@ -273,6 +273,13 @@ const Row kRows[] = {
        });
      },
      Result::ErrorInvalidControlPeriod, {"control_period = 0", "finite positive period"}},
+    {"SubNanosecondControlPeriodDiscreteDuration", [] {
+       return with([](Input<3>& in) {
+         in.duration_discretization = DurationDiscretization::Discrete;
+         in.control_period = 1e-300;
+       });
+     },
+     Result::ErrorInvalidControlPeriod, {"control_period = ", "1e-9 s to 1e6 s"}},
     {"NaNControlPeriodDiscreteDuration", [] {
        return with([](Input<3>& in) {
          in.duration_discretization = DurationDiscretization::Discrete;

@@ -53,6 +53,12 @@ inline constexpr double kMinLimit = 1e-12;
 /// durations). Motions the solver plans themselves may be longer (slow limits).
 inline constexpr double kMaxDuration = 1e6;
 
+/// Shortest control period for discrete durations [s] (a 1 GHz loop). Below it a
+/// multiple of the period near kMaxDuration is no longer an integer in double
+/// precision (1e6 s / 1e-300 s), and "the smallest feasible multiple" loses its
+/// meaning (fuzzing).
+inline constexpr double kMinControlPeriod = 1e-9;
+
 /// Largest allowed | |q| - 1 | of an input orientation quaternion. Inside it the
 /// quaternion is normalised (q/|q| is the same rotation as q, so this changes no
 /// orientation; it removes rounding, e.g. of float32 data); beyond it the input is

@@ -64,6 +64,10 @@ namespace detail {
                                                                 DurationSet* durations = nullptr) noexcept;
 [[nodiscard]] SOFTMOTION_API Result solve_for_duration_prevalidated(const AxisProblem& problem, double duration,
                                                                     Profile& profile) noexcept;
+/// True when the problem, or a motion of `duration` [s] for it, lies beyond the
+/// supported range of docs/reliability.md (the N-axis layer answers a refusal
+/// there with ErrorOutOfRange rather than ErrorNoSolution).
+[[nodiscard]] SOFTMOTION_API bool beyond_supported_range(const AxisProblem& problem, double duration) noexcept;
 /// solve_velocity and solve_velocity_for_duration for a velocity-interface axis
 /// whose AxisProblem (target position = current position) `validate` has accepted.
 [[nodiscard]] SOFTMOTION_API Result solve_velocity_prevalidated(const State& current, double target_velocity,

@@ -126,7 +126,8 @@ template <int N>
                       tolerance::kMaxDuration};
   }
   if (in.duration_discretization == DurationDiscretization::Discrete &&
-      (!std::isfinite(in.control_period) || !(in.control_period > 0) || in.control_period > tolerance::kMaxDuration)) {
+      (!std::isfinite(in.control_period) || !(in.control_period >= tolerance::kMinControlPeriod) ||
+       in.control_period > tolerance::kMaxDuration)) {
     return Validation{Result::ErrorInvalidControlPeriod, Field::ControlPeriod, -1, in.control_period, 0.0};
   }
   if (in.norm_limits) {
@@ -182,6 +183,14 @@ template <int N>
     return v.code;
   }
   const int n = in.axes();
+  // A refusal no step explains: beyond the supported range (some axis's problem,
+  // or a motion of T) double precision's limit, ErrorOutOfRange; inside it a bug.
+  auto no_solution = [&](Field f, int axis, double T) noexcept {
+    bool beyond = T > 1e4;
+    for (int i = 0; i < n && !beyond; ++i) beyond = detail::beyond_supported_range(detail::axis_problem(in, i), 0);
+    return fail(beyond ? Result::ErrorOutOfRange : Result::ErrorNoSolution, beyond ? Field::TargetPosition : f,
+                axis, T);
+  };
   if constexpr (N == Dynamic) {
     if (traj.axes() != n) traj.resize(n);
   }
@@ -220,7 +229,7 @@ template <int N>
       if (!detail::accepts(set, line.duration(), T) ||
           (!lasts(line.duration(), T) &&
            solve_for_duration(lp.line, T, line) != Result::Finished)) {
-        return fail(Result::ErrorNoSolution, Field::None, -1, T);
+        return no_solution(Field::None, -1, T);
       }
       for (int i = 0; i < n; ++i) {
         Profile& p = Access::profile(traj, i);
@@ -337,7 +346,7 @@ template <int N>
           return fail(Result::ErrorDurationInfeasible, Field::MinimumDuration, i, in.minimum_duration);
         }
         if (r == Result::ErrorOutOfRange) return fail(r, Field::TargetPosition, i, in.target_position[i]);
-        if (r != Result::Finished) return fail(Result::ErrorNoSolution, Field::Duration, i, Ti);
+        if (r != Result::Finished) return no_solution(Field::Duration, i, Ti);
       }
       duration = std::fmax(duration, prof.duration());
     }
@@ -403,7 +412,7 @@ template <int N>
     }
     if (bumps > 4) break;
   }
-  return fail(Result::ErrorNoSolution, Field::Duration, -1, T);
+  return no_solution(Field::Duration, -1, T);
 }
 
 }  // namespace softmotion
