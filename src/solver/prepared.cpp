@@ -206,6 +206,19 @@ Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile, 
                                                                                              : Result::ErrorOutOfRange;
 }
 
+void settle_duration_set(DurationSet& ds) noexcept {
+  int m = 0;
+  double prev = ds.t_min;
+  for (int i = 0; i < ds.n_blocked; ++i) {
+    Interval iv = ds.blocked[i];
+    if (iv.lo < prev) iv.lo = prev;
+    if (!(iv.hi > iv.lo)) continue;
+    ds.blocked[m++] = iv;
+    prev = iv.hi;
+  }
+  ds.n_blocked = m;
+}
+
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept {
   profile.reset(pr.start);
   profile.append(pr.brake.t, pr.brake.jerk, pr.brake.n);

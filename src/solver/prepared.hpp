@@ -76,6 +76,13 @@ Result brake_failure(const Problem1& q, const State& start, double target_positi
 /// unchanged (no cost).
 Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile, bool check_position = true) noexcept;
 
+/// After a set has been shifted by the brake and its t_min set to the returned
+/// profile's duration (which may differ from brake + extremal by an ulp): keep
+/// the invariant t_min <= blocked[0].lo < blocked[0].hi <= blocked[1].lo ...,
+/// dropping intervals that the shift left empty or before t_min (fuzzing: an
+/// interval (t, t) and one ending 1e-9 before t_min).
+void settle_duration_set(DurationSet& ds) noexcept;
+
 /// Profile = brake phases followed by the candidate's phases.
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept;
 

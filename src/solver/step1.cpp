@@ -165,9 +165,7 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
         detail::fill_duration_set(pr, single, *durations);
         *durations = durations->shifted(pr.brake.duration);
         durations->t_min = profile.duration();
-        if (durations->n_blocked > 0 && durations->blocked[0].lo < durations->t_min) {
-          durations->blocked[0].lo = durations->t_min;
-        }
+        detail::settle_duration_set(*durations);
       }
       return Result::Finished;
     }
@@ -195,9 +193,7 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
     durations->t_min = profile.duration();
     // That can move t_min an ulp past a blocked interval starting at the optimum;
     // keep the invariant t_min <= blocked[0].lo (fuzzing).
-    if (durations->n_blocked > 0 && durations->blocked[0].lo < durations->t_min) {
-      durations->blocked[0].lo = durations->t_min;
-    }
+    detail::settle_duration_set(*durations);
   }
   return Result::Finished;
 }

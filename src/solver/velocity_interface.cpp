@@ -100,6 +100,7 @@ Result velocity_min_time(const State& current, double target_velocity, double ta
     detail::velocity_durations(q, vp.tol, pulse.duration, *durations);
     *durations = durations->shifted(vp.brake.duration);
     durations->t_min = profile.duration();  // exactly the returned profile's duration
+    detail::settle_duration_set(*durations);
   }
   return check_velocity_beyond_range(current, vp, Result::Finished, profile);
 }
