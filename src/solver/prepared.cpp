@@ -30,7 +30,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   out.tol = make_tolerances(q, pscale);
   widen_for_start(out.tol, problem.current.velocity, problem.current.acceleration, q.j);
   if (!compute_brake(problem.current.velocity, problem.current.acceleration, out.lim, out.tol, out.brake)) {
-    return brake_failure(q, problem.current, problem.target.position, out.brake);
+    return brake_failure(q, problem.current, problem.target.position, problem.target.velocity, out.brake);
   }
   q.vf = problem.target.velocity;
   q.af = problem.target.acceleration;
@@ -124,13 +124,15 @@ bool beyond_supported_range(const AxisProblem& p, double duration) noexcept {
   return beyond_supported_range(q, p.current, p.target.position, 0, 0, duration);
 }
 
-Result brake_failure(const Problem1& q, const State& start, double target_position, const Brake& b) noexcept {
+Result brake_failure(const Problem1& q, const State& start, double target_position, double target_velocity,
+                     const Brake& b) noexcept {
   // compute_brake could not bring the start into the admissible set within the
   // tolerances. Beyond the supported range that is double precision's limit (a
   // start whose acceleration, against a small jerk limit, carries it 1e9 past its
   // velocity limit before it can turn: fuzzing), not a bug.
   Problem1 r = q;
   r.D = target_position - start.position - b.p;
+  r.vf = target_velocity;
   return beyond_supported_range(r, start, target_position, b.p, b.duration, b.duration) ? Result::ErrorOutOfRange
                                                                                          : Result::ErrorNoSolution;
 }

@@ -65,8 +65,10 @@ bool beyond_supported_range(const Problem1& q, const State& start, double target
 /// The code for a start that compute_brake could not bring into the admissible set
 /// (the limits of q, the failed brake b): ErrorOutOfRange beyond the supported
 /// range, ErrorNoSolution (a bug) inside it. For the velocity interface pass the
-/// start position as the target.
-Result brake_failure(const Problem1& q, const State& start, double target_position, const Brake& b) noexcept;
+/// start position as the target. The target velocity is passed apart: callers
+/// compute the brake before they fill q's target.
+Result brake_failure(const Problem1& q, const State& start, double target_position, double target_velocity,
+                     const Brake& b) noexcept;
 
 /// The last word on a Finished answer beyond the supported range: there the closed
 /// forms' candidates, checked in their own relative arithmetic, may differ from the

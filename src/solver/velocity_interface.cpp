@@ -33,7 +33,7 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
   out.tol = make_tolerances(q, std::fabs(current.position));
   widen_for_start(out.tol, current.velocity, current.acceleration, q.j);
   if (!compute_brake(current.velocity, current.acceleration, lim, out.tol, out.brake)) {
-    return brake_failure(q, current, current.position, out.brake);
+    return brake_failure(q, current, current.position, vf, out.brake);
   }
   q.D = 0;
   q.vf = vf;
