@@ -123,20 +123,76 @@ bool slow_cruise(const Problem1& q, double T, const Candidate& lo, const Candida
   return solve_level(q, T, a, b, tol, 1e-3 * tol.p, out);
 }
 
+namespace {
+// The root of dist(v_c) = D by Newton from D / T, without evaluating the bracket
+// ends first: a synchronised axis's level is usually found in two or three
+// evaluations, where bracketing by v_min and v_max first cost two more (the
+// slowing velocity motion was a fifth of a 7-axis calculation). dist is
+// increasing wherever t_c >= 0, so the root there is unique and this finds the
+// same level as the bracketed search; a bound is evaluated only when a step
+// leaves it (the target beyond reach: dist(v_max) < D or dist(v_min) > D).
+// Returns 1 with the level, 0 when the bracketed search would refuse too, -1
+// when undecided (a level with t_c < 0 met, or slow progress): then the caller
+// runs the bracketed search.
+int newton_level(const Problem1& q, double T, const Tolerances& tol, double accuracy, Candidate& out) noexcept {
+  const double tc_tol = -1e-12 * (T > 1 ? T : 1);
+  double lo = q.v_min, hi = q.v_max;
+  bool lo_known = false, hi_known = false;
+  double v = q.D / T;
+  if (!(v > lo)) v = lo;
+  if (!(v < hi)) v = hi;
+  Level m;
+  for (int it = 0; it < 8; ++it) {
+    evaluate(q, T, v, m);
+    if (!(m.tc >= tc_tol)) return v == q.v_min || v == q.v_max ? 0 : -1;
+    const double fm = m.dist - q.D;
+    if (std::fabs(fm) <= accuracy) return level_candidate(q, m, tol, out) ? 1 : -1;
+    if (fm < 0) {
+      if (v == q.v_max) return 0;
+      lo = v;
+      lo_known = true;
+    } else {
+      if (v == q.v_min) return 0;
+      hi = v;
+      hi_known = true;
+    }
+    const double slope = m.tc + 0.5 * (m.p1.t[2] + m.p2.t[0]);
+    double next = v - fm / slope;
+    if (!(next > lo && next < hi)) {
+      if (fm < 0 && !hi_known) {
+        next = q.v_max;
+      } else if (fm > 0 && !lo_known) {
+        next = q.v_min;
+      } else {
+        return -1;
+      }
+    }
+    v = next;
+  }
+  return -1;
+}
+}  // namespace
+
 bool slow_cruise_within_limits(const Problem1& q, double T, const Tolerances& tol, Candidate& out) noexcept {
   Level a, b;
-  evaluate(q, T, q.v_min, a);
   // A forward-only axis whose target lies within the position tolerance of where
   // stopping leaves it: stop, wait at rest and go on (the level v_c = 0) reaches it
   // at every T from the two pulses' durations on, whatever the wait. The strict
   // bracket below refused such a target 5e-13 behind the stop at every duration
   // while the duration set (rightly) took them all (fuzzing).
-  if (q.v_min == 0 && a.tc >= 0 && std::fabs(a.dist - q.D) <= tol.p && level_candidate(q, a, tol, out)) return true;
-  evaluate(q, T, q.v_max, b);
+  if (q.v_min == 0) {
+    evaluate(q, T, q.v_min, a);
+    if (a.tc >= 0 && std::fabs(a.dist - q.D) <= tol.p && level_candidate(q, a, tol, out)) return true;
+  }
   // Without the extremals the bracket ends need not be valid profiles: only the
   // root is checked. Converging to the strict feasibility level keeps the answer
   // that of the full test (D within kStrictPosition tol.p of a reachable position).
-  return solve_level(q, T, a, b, tol, kStrictPosition * tol.p, out);
+  const double accuracy = kStrictPosition * tol.p;
+  const int found = newton_level(q, T, tol, accuracy, out);
+  if (found >= 0) return found == 1;
+  if (q.v_min != 0) evaluate(q, T, q.v_min, a);
+  evaluate(q, T, q.v_max, b);
+  return solve_level(q, T, a, b, tol, accuracy, out);
 }
 
 }  // namespace softmotion::detail

@@ -70,14 +70,15 @@ TEST(SynchronizerTest, BlockedIntervalsPushTheCommonDurationLater) {
 }
 
 TEST(SynchronizerTest, DurationSetsAreComputedWhenNeededOrWhenAskedFor) {
-  // X of the paper's §IV-C transition (blocked [1.051, 5/3]); Y a short move that
-  // accepts the common duration at once, so it never needs its set.
+  // X of the paper's §IV-C transition (optimum 0.833 s, blocked [1.051, 5/3]); Y a
+  // move whose optimum (0.852 s) is longer, so step 2 tries X first (most stretched
+  // first), and that accepts the common duration at once: it never needs its set.
   Input<2> in;
   in.max_velocity.setConstant(0.15);
   in.max_acceleration.setConstant(0.3);
   in.max_jerk.setConstant(0.9);
   in.current_velocity << 0.15, 0.05;
-  in.target_position << 0.125, 0.01;
+  in.target_position << 0.125, 0.06;
   in.target_velocity << 0.15, 0.05;
   in.minimum_duration = 1.2;  // inside X's blocked interval
   Trajectory<2> t;

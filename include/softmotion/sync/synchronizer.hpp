@@ -362,6 +362,17 @@ template <int N>
   // without a set accepts T when step 2 succeeds at T; when it refuses, its set
   // is computed and T moves past the blocked interval. Each axis can only push T
   // later, so this terminates.
+  // Step 2 is tried on the most stretched axes first (shortest own optimum): they
+  // are the ones whose blocked intervals refuse T, and each refusal moves T and
+  // makes every profile computed before it wasted work (the 7-axis worst cases:
+  // 18 step-2 solves in natural order, 10 in this one).
+  for (int k = 0; k < n; ++k) {
+    int j = k;
+    for (; j > 0 && Access::min_durations(traj)[Access::order(traj, j - 1)] > Access::min_durations(traj)[k]; --j) {
+      Access::order(traj, j) = Access::order(traj, j - 1);
+    }
+    Access::order(traj, j) = k;
+  }
   int bumps = 0;
   for (int round = 0; round < n + 8; ++round) {
     for (int it = 0; it < 8 * n + 8; ++it) {
@@ -380,7 +391,8 @@ template <int N>
     if (!std::isfinite(T)) return fail(Result::ErrorNoCommonDuration, Field::None, -1, T);
     // A profile of exactly T for every synchronised axis not already optimal at T.
     int refused = -1;
-    for (int i = 0; i < n && refused < 0; ++i) {
+    for (int k = 0; k < n && refused < 0; ++k) {
+      const int i = Access::order(traj, k);
       if (!detail::synchronised(in, i)) continue;
       if (lasts(Access::profile(traj, i).duration(), T)) continue;  // optimal at T
       // No axis is stretched beyond the longest supported duration (an axis whose own

@@ -109,6 +109,7 @@ class Trajectory {
     detail::resize_axes<Profile, N>(profiles_, axes);
     detail::resize_axes<DurationSet, N>(sets_, axes);
     detail::resize_axes<bool, N>(set_known_, axes);
+    detail::resize_axes<int, N>(order_, axes);
     detail::resize_axes<N>(min_durations_, axes);
     min_durations_.setZero();
   }
@@ -118,6 +119,7 @@ class Trajectory {
   AxisArray<Profile, N> profiles_{};
   AxisArray<DurationSet, N> sets_{};
   AxisArray<bool, N> set_known_{};
+  AxisArray<int, N> order_{};  // the calculation's scratch: axes by increasing own optimum
   Vector<N> min_durations_;
   double duration_ = 0.0;
   Synchronization applied_ = Synchronization::Time;
@@ -132,6 +134,7 @@ struct TrajectoryAccess {
   static DurationSet& set(Trajectory<N>& t, int i) noexcept { return t.sets_[static_cast<std::size_t>(i)]; }
   static void set_known(Trajectory<N>& t, int i, bool known) noexcept { t.set_known_[static_cast<std::size_t>(i)] = known; }
   static Vector<N>& min_durations(Trajectory<N>& t) noexcept { return t.min_durations_; }
+  static int& order(Trajectory<N>& t, int k) noexcept { return t.order_[static_cast<std::size_t>(k)]; }
   static void finish(Trajectory<N>& t, double duration, Synchronization applied, bool norm_per_axis) noexcept {
     t.duration_ = duration;
     t.applied_ = applied;
