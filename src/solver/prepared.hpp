@@ -109,6 +109,9 @@ int sorted_candidates(const Prepared& pr, CandidateList& list, Types types = Typ
                       bool best_only = false) noexcept;
 
 /// Step 2 after the brake, T >= 0. Writes the profile (brake included).
-Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noexcept;
+/// `cheap_only`: answer Working, without computing the extremal profiles of
+/// duration T, when neither a closed form nor the slowing velocity motion within
+/// the limits fits (the N-axis layer then decides by the duration set).
+Result profile_for_duration(const Prepared& pr, double T, Profile& profile, bool cheap_only = false) noexcept;
 
 }  // namespace softmotion::detail

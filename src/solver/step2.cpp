@@ -89,7 +89,9 @@ bool blend(const Prepared& pr, const Candidate& lo, const Candidate& hi, Profile
 bool is_rest_to_rest(const Problem1& q) noexcept { return q.v0 == 0 && q.a0 == 0 && q.vf == 0 && q.af == 0; }
 
 // Step 2 by the profile shapes (closed forms, the slowing velocity motion, the blend).
-Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profile) noexcept {
+// `cheap_only`: Working instead of computing the extremal profiles when the closed
+// forms and the slowing velocity motion within the limits do not fit.
+Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profile, bool cheap_only) noexcept {
   const Problem1& q = pr.q;
   if (T == 0) {
     if (std::fabs(q.D) <= pr.tol.p && std::fabs(q.vf - q.v0) <= pr.tol.v && std::fabs(q.af - q.a0) <= pr.tol.a) {
@@ -134,6 +136,7 @@ Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profil
     build_profile(pr, slow, profile);
     return Result::Finished;
   }
+  if (cheap_only) return Result::Working;
   Candidate lo, hi;
   if (!reachable_range(pr, T, lo, hi)) return Result::ErrorDurationInfeasible;
   const double strict = kStrictPosition * pr.tol.p;
@@ -168,8 +171,8 @@ Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profil
 
 }  // namespace
 
-Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noexcept {
-  const Result r = shaped_profile_for_duration(pr, T, profile);
+Result profile_for_duration(const Prepared& pr, double T, Profile& profile, bool cheap_only) noexcept {
+  const Result r = shaped_profile_for_duration(pr, T, profile, cheap_only);
   // None of the shapes, but the start is at its target within the tolerances for
   // the whole of T: hold it (a forward-only axis 1e-12 past its target at rest has
   // no closed form; a start holding a = 5e-5 at its target has no room for pulses
@@ -186,7 +189,8 @@ Result profile_for_duration(const Prepared& pr, double T, Profile& profile) noex
 
 namespace detail {
 namespace {
-Result for_duration(const AxisProblem& problem, double duration, Profile& profile, bool validated) noexcept {
+Result for_duration(const AxisProblem& problem, double duration, Profile& profile, bool validated,
+                    bool cheap_only = false) noexcept {
   if (!std::isfinite(duration) || duration < 0) return Result::ErrorInvalidDuration;
   detail::Prepared pr;
   const Result r = detail::prepare(problem, pr, validated);
@@ -196,7 +200,7 @@ Result for_duration(const AxisProblem& problem, double duration, Profile& profil
     if (T < -1e-12 * (duration > 1 ? duration : 1)) return Result::ErrorDurationInfeasible;
     T = 0;
   }
-  return detail::check_beyond_range(pr, detail::profile_for_duration(pr, T, profile), profile);
+  return detail::check_beyond_range(pr, detail::profile_for_duration(pr, T, profile, cheap_only), profile);
 }
 
 }  // namespace
@@ -212,6 +216,11 @@ Result solve_for_duration(const AxisProblem& problem, double duration, Profile& 
 
 Result detail::solve_for_duration_prevalidated(const AxisProblem& problem, double duration, Profile& profile) noexcept {
   return detail::for_duration(problem, duration, profile, true);
+}
+
+Result detail::solve_for_duration_cheap_prevalidated(const AxisProblem& problem, double duration,
+                                                     Profile& profile) noexcept {
+  return detail::for_duration(problem, duration, profile, true, true);
 }
 
 }  // namespace softmotion

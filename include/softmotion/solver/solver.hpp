@@ -64,6 +64,12 @@ namespace detail {
                                                                 DurationSet* durations = nullptr) noexcept;
 [[nodiscard]] SOFTMOTION_API Result solve_for_duration_prevalidated(const AxisProblem& problem, double duration,
                                                                     Profile& profile) noexcept;
+/// solve_for_duration_prevalidated with the cheap shapes only (closed forms, the
+/// slowing velocity motion within the limits): Working when they do not fit,
+/// without computing the extremal profiles of that duration. The N-axis layer
+/// then decides by the axis's duration set, which a refusal needs anyway.
+[[nodiscard]] SOFTMOTION_API Result solve_for_duration_cheap_prevalidated(const AxisProblem& problem,
+                                                                          double duration, Profile& profile) noexcept;
 /// True when the problem, or a motion of `duration` [s] for it, lies beyond the
 /// supported range of docs/reliability.md (the N-axis layer answers a refusal
 /// there with ErrorOutOfRange rather than ErrorNoSolution).

@@ -391,14 +391,38 @@ template <int N>
     if (!std::isfinite(T)) return fail(Result::ErrorNoCommonDuration, Field::None, -1, T);
     // A profile of exactly T for every synchronised axis not already optimal at T.
     int refused = -1;
-    for (int k = 0; k < n && refused < 0; ++k) {
-      const int i = Access::order(traj, k);
+    bool refused_by_set = false;
+    // Two passes: the axes without a duration set first, the only ones that can
+    // refuse T (a known set accepted it above); an axis solved in the first pass
+    // lasts T and is skipped in the second.
+    for (int k = 0; k < 2 * n && refused < 0; ++k) {
+      const int i = Access::order(traj, k < n ? k : k - n);
+      if (traj.has_duration_set(i) != (k >= n)) continue;
       if (!detail::synchronised(in, i)) continue;
-      if (lasts(Access::profile(traj, i).duration(), T)) continue;  // optimal at T
+      if (lasts(Access::profile(traj, i).duration(), T)) continue;  // optimal at T, or solved at T
       // No axis is stretched beyond the longest supported duration (an axis whose own
       // optimum is longer still gets it, unsynchronised or alone).
       if (T > tolerance::kMaxDuration) return fail(Result::ErrorNoCommonDuration, Field::Duration, i, T);
-      const Result ri = solve_at(i, T);
+      Result ri;
+      if (validated && !velocity_axis(i) && !traj.has_duration_set(i) && !lasts(Access::min_durations(traj)[i], T)) {
+        // The cheap shapes first; when they do not fit, the duration set decides
+        // (a refusal needs it anyway, and it costs about what the extremal
+        // profiles of step 2 would: the refusals are a 7-axis calculation's worst
+        // case).
+        ri = detail::solve_for_duration_cheap_prevalidated(problem_of(i), T, Access::profile(traj, i));
+        if (ri == Result::Working) {
+          const Result rs = ensure_set(i);
+          if (rs != Result::Finished) return fail(rs, Field::TargetPosition, i, in.target_position[i]);
+          if (Access::set(traj, i).contains(T)) {
+            ri = solve_at(i, T);
+          } else {
+            ri = Result::ErrorDurationInfeasible;
+            refused_by_set = true;
+          }
+        }
+      } else {
+        ri = solve_at(i, T);
+      }
       // Beyond the supported range step 2 may find that it cannot compute the
       // stretched motion within the tolerances: that is the answer, not a refusal.
       if (ri == Result::ErrorOutOfRange) return fail(ri, Field::TargetPosition, i, in.target_position[i]);
@@ -408,7 +432,9 @@ template <int N>
       Access::finish(traj, std::fmax(T, longest), applied, norm_per_axis);
       return Result::Finished;
     }
-    if (!traj.has_duration_set(refused)) {
+    if (refused_by_set) {
+      // Its set blocks T: the next round moves T past the interval.
+    } else if (!traj.has_duration_set(refused)) {
       const Result rs = ensure_set(refused);
       if (rs != Result::Finished) return fail(rs, Field::TargetPosition, refused, in.target_position[refused]);
       if (Access::set(traj, refused).contains(T)) {
