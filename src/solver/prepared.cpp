@@ -253,7 +253,10 @@ bool hold_for(const Problem1& q, double T, const Tolerances& tol, Candidate& c) 
 bool feasible_after_brake(const Prepared& pr, double T) noexcept {
   Candidate c;
   if (hold_for(pr.q, T, pr.tol, c)) return true;
-  if (slow_cruise_within_limits(pr.q, T, pr.tol, c)) return true;  // a valid profile of duration T exists
+  // A valid profile of duration T exists. (Newton only: the gaps this does not
+  // decide are decided by the extremals below, which the bracketed search would
+  // mostly fail to spare.)
+  if (slow_cruise_within_limits(pr.q, T, pr.tol, c, false)) return true;
   Candidate lo, hi;
   if (!reachable_range(pr, T, lo, hi)) return false;
   const double strict = kStrictPosition * pr.tol.p;

@@ -1,6 +1,9 @@
 // softmotion — shared set-up of a one-axis problem: validation, brake, relative problem.
 #pragma once
 
+#include <new>
+#include <type_traits>
+
 #include "brake.hpp"
 #include "families.hpp"
 #include "softmotion/core/result.hpp"
@@ -33,6 +36,18 @@ struct Prepared {
   Lim lim;
   Tolerances tol;
 };
+
+static_assert(sizeof(Prepared) <= PreparedAxis::kBytes && alignof(Prepared) <= alignof(double) &&
+                  std::is_trivially_destructible_v<Prepared> && std::is_trivially_copyable_v<Prepared>,
+              "PreparedAxis must hold a Prepared");
+
+/// The set-up kept in a PreparedAxis (include/softmotion/detail/prepared_axis.hpp).
+inline Prepared& kept(PreparedAxis& storage) noexcept {
+  return *std::launder(reinterpret_cast<Prepared*>(storage.bytes));
+}
+inline const Prepared& kept(const PreparedAxis& storage) noexcept {
+  return *std::launder(reinterpret_cast<const Prepared*>(storage.bytes));
+}
 
 /// Validate (unless the caller already did: `validated`) and set up. Returns
 /// Finished or an input error / ErrorNoSolution.

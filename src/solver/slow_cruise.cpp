@@ -158,6 +158,13 @@ int newton_level(const Problem1& q, double T, const Tolerances& tol, double accu
     }
     const double slope = m.tc + 0.5 * (m.p1.t[2] + m.p2.t[0]);
     double next = v - fm / slope;
+    // Within 1e-3 of the position tolerance, with the root (one Newton step away,
+    // to the square of this residual) strictly inside the velocity limits: the
+    // target is reachable at T, so this level is the answer the strict test would
+    // give, and the last evaluation is spared.
+    if (std::fabs(fm) <= 1e-3 * tol.p && next > q.v_min && next < q.v_max) {
+      return level_candidate(q, m, tol, out) ? 1 : -1;
+    }
     if (!(next > lo && next < hi)) {
       if (fm < 0 && !hi_known) {
         next = q.v_max;
@@ -173,7 +180,8 @@ int newton_level(const Problem1& q, double T, const Tolerances& tol, double accu
 }
 }  // namespace
 
-bool slow_cruise_within_limits(const Problem1& q, double T, const Tolerances& tol, Candidate& out) noexcept {
+bool slow_cruise_within_limits(const Problem1& q, double T, const Tolerances& tol, Candidate& out,
+                               bool bracket_fallback) noexcept {
   Level a, b;
   // A forward-only axis whose target lies within the position tolerance of where
   // stopping leaves it: stop, wait at rest and go on (the level v_c = 0) reaches it
@@ -189,7 +197,7 @@ bool slow_cruise_within_limits(const Problem1& q, double T, const Tolerances& to
   // that of the full test (D within kStrictPosition tol.p of a reachable position).
   const double accuracy = kStrictPosition * tol.p;
   const int found = newton_level(q, T, tol, accuracy, out);
-  if (found >= 0) return found == 1;
+  if (found >= 0 || !bracket_fallback) return found == 1;
   if (q.v_min != 0) evaluate(q, T, q.v_min, a);
   evaluate(q, T, q.v_max, b);
   return solve_level(q, T, a, b, tol, accuracy, out);

@@ -229,16 +229,20 @@ bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& res
   return true;
 }
 
-Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durations, bool validated) noexcept {
+Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durations, bool validated,
+                PreparedAxis* keep = nullptr) noexcept {
   if (!validated) {
     const Validation v = validate(problem);
     if (!v.ok()) return v.code;
   }
+  if (keep) keep->ready = false;
   Result lane = Result::Finished;
   if (!durations && rest_to_rest_lane(problem, profile, lane)) return lane;
-  detail::Prepared pr;
+  detail::Prepared local;
+  detail::Prepared& pr = keep ? *::new (static_cast<void*>(keep->bytes)) detail::Prepared : local;
   const Result r = detail::prepare(problem, pr, true);
   if (r != Result::Finished) return r;
+  if (keep) keep->ready = true;
   return detail::check_beyond_range(pr, min_time_prepared(pr, profile, durations), profile);
 }
 
@@ -252,6 +256,16 @@ Result solve_min_time(const AxisProblem& problem, Profile& profile, DurationSet*
 Result detail::solve_min_time_prevalidated(const AxisProblem& problem, Profile& profile,
                                            DurationSet* durations) noexcept {
   return detail::min_time(problem, profile, durations, true);
+}
+
+Result detail::solve_min_time_keep(const AxisProblem& problem, Profile& profile, DurationSet* durations,
+                                   PreparedAxis& keep) noexcept {
+  return detail::min_time(problem, profile, durations, true, &keep);
+}
+
+Result detail::solve_min_time_kept(const PreparedAxis& prepared, Profile& profile, DurationSet* durations) noexcept {
+  const Prepared& pr = kept(prepared);
+  return detail::check_beyond_range(pr, detail::min_time_prepared(pr, profile, durations), profile);
 }
 
 }  // namespace softmotion

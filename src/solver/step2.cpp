@@ -189,18 +189,22 @@ Result profile_for_duration(const Prepared& pr, double T, Profile& profile, bool
 
 namespace detail {
 namespace {
-Result for_duration(const AxisProblem& problem, double duration, Profile& profile, bool validated,
-                    bool cheap_only = false) noexcept {
-  if (!std::isfinite(duration) || duration < 0) return Result::ErrorInvalidDuration;
-  detail::Prepared pr;
-  const Result r = detail::prepare(problem, pr, validated);
-  if (r != Result::Finished) return r;
+Result for_duration_prepared(const Prepared& pr, double duration, Profile& profile, bool cheap_only) noexcept {
   double T = duration - pr.brake.duration;
   if (T < 0) {
     if (T < -1e-12 * (duration > 1 ? duration : 1)) return Result::ErrorDurationInfeasible;
     T = 0;
   }
   return detail::check_beyond_range(pr, detail::profile_for_duration(pr, T, profile, cheap_only), profile);
+}
+
+Result for_duration(const AxisProblem& problem, double duration, Profile& profile, bool validated,
+                    bool cheap_only = false) noexcept {
+  if (!std::isfinite(duration) || duration < 0) return Result::ErrorInvalidDuration;
+  detail::Prepared pr;
+  const Result r = detail::prepare(problem, pr, validated);
+  if (r != Result::Finished) return r;
+  return for_duration_prepared(pr, duration, profile, cheap_only);
 }
 
 }  // namespace
@@ -216,6 +220,12 @@ Result solve_for_duration(const AxisProblem& problem, double duration, Profile& 
 
 Result detail::solve_for_duration_prevalidated(const AxisProblem& problem, double duration, Profile& profile) noexcept {
   return detail::for_duration(problem, duration, profile, true);
+}
+
+Result detail::solve_for_duration_kept(const PreparedAxis& prepared, double duration, Profile& profile,
+                                       bool cheap_only) noexcept {
+  if (!std::isfinite(duration) || duration < 0) return Result::ErrorInvalidDuration;
+  return detail::for_duration_prepared(kept(prepared), duration, profile, cheap_only);
 }
 
 Result detail::solve_for_duration_cheap_prevalidated(const AxisProblem& problem, double duration,

@@ -5,6 +5,7 @@
 #include "softmotion/core/limits.hpp"
 #include "softmotion/core/result.hpp"
 #include "softmotion/core/state.hpp"
+#include "softmotion/detail/prepared_axis.hpp"
 #include "softmotion/export.hpp"
 #include "softmotion/profile/duration_set.hpp"
 #include "softmotion/profile/profile.hpp"
@@ -70,6 +71,17 @@ namespace detail {
 /// then decides by the axis's duration set, which a refusal needs anyway.
 [[nodiscard]] SOFTMOTION_API Result solve_for_duration_cheap_prevalidated(const AxisProblem& problem,
                                                                           double duration, Profile& profile) noexcept;
+/// solve_min_time_prevalidated that also keeps the axis's set-up in `keep`
+/// (`keep.ready` false when it took the rest-to-rest lane, which needs none).
+[[nodiscard]] SOFTMOTION_API Result solve_min_time_keep(const AxisProblem& problem, Profile& profile,
+                                                        DurationSet* durations, PreparedAxis& keep) noexcept;
+/// Step 1 (with its duration set when `durations` is given) and step 2 on a kept
+/// set-up (`prepared.ready`): the same answers as the *_prevalidated functions for
+/// the problem it was prepared from. `cheap_only` as solve_for_duration_cheap_prevalidated.
+[[nodiscard]] SOFTMOTION_API Result solve_min_time_kept(const PreparedAxis& prepared, Profile& profile,
+                                                        DurationSet* durations) noexcept;
+[[nodiscard]] SOFTMOTION_API Result solve_for_duration_kept(const PreparedAxis& prepared, double duration,
+                                                            Profile& profile, bool cheap_only) noexcept;
 /// True when the problem, or a motion of `duration` [s] for it, lies beyond the
 /// supported range of docs/reliability.md (the N-axis layer answers a refusal
 /// there with ErrorOutOfRange rather than ErrorNoSolution).

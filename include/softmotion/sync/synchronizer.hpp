@@ -272,8 +272,12 @@ template <int N>
                                                              ap.limits, prof, want)
                        : solve_velocity(ap.current, ap.target.velocity, ap.target.acceleration, ap.limits, prof, want);
     }
-    return validated ? detail::solve_min_time_prevalidated(ap, prof, want) : solve_min_time(ap, prof, want);
+    return validated ? detail::solve_min_time_keep(ap, prof, want, Access::prepared(traj, i))
+                     : solve_min_time(ap, prof, want);
   };
+  // An axis's set-up kept by step 1 (position axes of a validated input, not on
+  // the rest-to-rest lane), so that step 2 and the duration set do not redo it.
+  auto kept = [&](int i) noexcept { return validated && !velocity_axis(i) && Access::prepared(traj, i).ready; };
   // A profile of exactly Ti for axis i (its optimum when Ti is its own minimum).
   auto solve_at = [&](int i, double Ti) noexcept {
     Profile& prof = Access::profile(traj, i);
@@ -285,6 +289,7 @@ template <int N>
                        : solve_velocity_for_duration(ap.current, ap.target.velocity, ap.target.acceleration,
                                                      ap.limits, Ti, prof);
     }
+    if (kept(i)) return detail::solve_for_duration_kept(Access::prepared(traj, i), Ti, prof, false);
     return validated ? detail::solve_for_duration_prevalidated(ap, Ti, prof) : solve_for_duration(ap, Ti, prof);
   };
   // The duration set of axis i, computed on demand: only when step 2 refused a
@@ -292,7 +297,8 @@ template <int N>
   // contains(T) is true exactly when step 2 succeeds (tests/property).
   auto ensure_set = [&](int i) noexcept {
     Profile scratch;
-    const Result r = solve_optimal(i, problem_of(i), scratch, &Access::set(traj, i));
+    const Result r = kept(i) ? detail::solve_min_time_kept(Access::prepared(traj, i), scratch, &Access::set(traj, i))
+                             : solve_optimal(i, problem_of(i), scratch, &Access::set(traj, i));
     Access::set_known(traj, i, r == Result::Finished);
     return r;
   };
@@ -409,7 +415,8 @@ template <int N>
         // (a refusal needs it anyway, and it costs about what the extremal
         // profiles of step 2 would: the refusals are a 7-axis calculation's worst
         // case).
-        ri = detail::solve_for_duration_cheap_prevalidated(problem_of(i), T, Access::profile(traj, i));
+        ri = kept(i) ? detail::solve_for_duration_kept(Access::prepared(traj, i), T, Access::profile(traj, i), true)
+                     : detail::solve_for_duration_cheap_prevalidated(problem_of(i), T, Access::profile(traj, i));
         if (ri == Result::Working) {
           const Result rs = ensure_set(i);
           if (rs != Result::Finished) return fail(rs, Field::TargetPosition, i, in.target_position[i]);

@@ -5,6 +5,7 @@
 #include <optional>
 #include <type_traits>
 
+#include "softmotion/detail/prepared_axis.hpp"
 #include "softmotion/profile/duration_set.hpp"
 #include "softmotion/profile/profile.hpp"
 #include "softmotion/sync/input.hpp"
@@ -110,6 +111,7 @@ class Trajectory {
     detail::resize_axes<DurationSet, N>(sets_, axes);
     detail::resize_axes<bool, N>(set_known_, axes);
     detail::resize_axes<int, N>(order_, axes);
+    detail::resize_axes<detail::PreparedAxis, N>(prepared_, axes);
     detail::resize_axes<N>(min_durations_, axes);
     min_durations_.setZero();
   }
@@ -120,6 +122,7 @@ class Trajectory {
   AxisArray<DurationSet, N> sets_{};
   AxisArray<bool, N> set_known_{};
   AxisArray<int, N> order_{};  // the calculation's scratch: axes by increasing own optimum
+  AxisArray<detail::PreparedAxis, N> prepared_{};  // the calculation's scratch: each axis's set-up
   Vector<N> min_durations_;
   double duration_ = 0.0;
   Synchronization applied_ = Synchronization::Time;
@@ -135,6 +138,7 @@ struct TrajectoryAccess {
   static void set_known(Trajectory<N>& t, int i, bool known) noexcept { t.set_known_[static_cast<std::size_t>(i)] = known; }
   static Vector<N>& min_durations(Trajectory<N>& t) noexcept { return t.min_durations_; }
   static int& order(Trajectory<N>& t, int k) noexcept { return t.order_[static_cast<std::size_t>(k)]; }
+  static PreparedAxis& prepared(Trajectory<N>& t, int i) noexcept { return t.prepared_[static_cast<std::size_t>(i)]; }
   static void finish(Trajectory<N>& t, double duration, Synchronization applied, bool norm_per_axis) noexcept {
     t.duration_ = duration;
     t.applied_ = applied;
