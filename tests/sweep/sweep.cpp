@@ -240,6 +240,44 @@ int sweep_one_axis(const std::string& family, long long cases, std::uint64_t see
   return failed || !any ? 1 : 0;
 }
 
+/// One input as a line of the CLI's JSON Lines format (17 significant digits), so
+/// that a slow case can be replayed with `softmotion solve` or `softmotion bench`.
+template <int N>
+void print_input_json(std::FILE* out, const Input<N>& in) {
+  auto vec = [&](const char* key, const Vector<N>& v) {
+    std::fprintf(out, ",\"%s\":[", key);
+    for (int i = 0; i < in.axes(); ++i) std::fprintf(out, "%s%.17g", i ? "," : "", v[i]);
+    std::fprintf(out, "]");
+  };
+  std::fprintf(out, "{\"id\":\"slowest\"");
+  vec("current_position", in.current_position);
+  vec("current_velocity", in.current_velocity);
+  vec("current_acceleration", in.current_acceleration);
+  vec("target_position", in.target_position);
+  vec("target_velocity", in.target_velocity);
+  vec("target_acceleration", in.target_acceleration);
+  vec("max_velocity", in.max_velocity);
+  vec("max_acceleration", in.max_acceleration);
+  vec("max_jerk", in.max_jerk);
+  if (in.min_velocity) vec("min_velocity", *in.min_velocity);
+  if (in.min_acceleration) vec("min_acceleration", *in.min_acceleration);
+  const char* modes[4] = {"time", "time_if_necessary", "phase", "none"};
+  std::fprintf(out, ",\"synchronization\":\"%s\"", modes[static_cast<int>(in.synchronization)]);
+  if (in.per_axis_control_interface) {
+    std::fprintf(out, ",\"control_interface\":[");
+    for (int i = 0; i < in.axes(); ++i) {
+      const bool velocity = (*in.per_axis_control_interface)[static_cast<std::size_t>(i)] == ControlInterface::Velocity;
+      std::fprintf(out, "%s\"%s\"", i ? "," : "", velocity ? "velocity" : "position");
+    }
+    std::fprintf(out, "]");
+  }
+  std::fprintf(out, ",\"minimum_duration\":%.17g", in.minimum_duration);
+  if (in.duration_discretization == DurationDiscretization::Discrete) {
+    std::fprintf(out, ",\"duration_discretization\":\"discrete\",\"control_period\":%.17g", in.control_period);
+  }
+  std::fprintf(out, "}\n");
+}
+
 template <int N>
 int sweep_axes(int axes, long long cases, std::uint64_t seed, int threads) {
   using Counts5 = std::array<Counts, kModes.size()>;
@@ -257,8 +295,20 @@ int sweep_axes(int axes, long long cases, std::uint64_t seed, int threads) {
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   double worst_repro = 0;
   Trajectory<N> traj = make_trajectory<N>(axes);
+  const Input<N>* slowest = nullptr;
   for (const auto& s : slow) {
-    for (const auto& [us, in] : s.items) worst_repro = std::fmax(worst_repro, best_time([&] { (void)calculate(in, traj); }));
+    for (const auto& [us, in] : s.items) {
+      const double t = best_time([&] { (void)calculate(in, traj); });
+      if (t > worst_repro) {
+        worst_repro = t;
+        slowest = &in;
+      }
+    }
+  }
+  // The slowest reproducible input on stderr, ready for `softmotion solve`.
+  if (slowest) {
+    std::fprintf(stderr, "slowest input (%.3f us): ", worst_repro);
+    print_input_json(stderr, *slowest);
   }
   bool failed = false;
   Counts total;

@@ -324,6 +324,13 @@ template <int N>
     longest = std::fmax(longest, prof.duration());
   }
 
+  // One axis at its own optimum (the common single-axis call): nothing to share,
+  // and every mode below would keep that profile.
+  if (n == 1 && !discrete && longest >= in.minimum_duration) {
+    Access::finish(traj, longest, applied, norm_per_axis);
+    return Result::Finished;
+  }
+
   if (applied == Synchronization::None) {
     // Independent axes; a minimum duration stretches each axis that is shorter.
     double duration = 0;
