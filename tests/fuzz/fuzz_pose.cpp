@@ -800,6 +800,10 @@ void run_online(Bytes& b, const Options& o) {
     PoseInput bad = in;
     bad.target_pose.orientation = Quat(2, 0, 0, 0);
     bad.control_interface = ControlInterface::Position;
+    // Under the velocity interface the target position is ignored and may be
+    // anything (NaN: fuzzing); the position interface checks it first, so make it
+    // valid and leave the orientation the only fault.
+    bad.target_pose.position = in.current_pose.position;
     const PoseOutput before = out;
     Validation vb;
     const Result rb = gen.update(bad, out, &vb);
