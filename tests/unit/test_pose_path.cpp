@@ -78,6 +78,39 @@ TEST(PosePathTest, ViaOrientationsAreUnwrappedAlongThePath) {
   EXPECT_GT(t.duration(), 2 * 3.14159265358979323846 / 0.1);
 }
 
+// Slow limits and poses 1e11 away make a path of 2e14 s, where the double
+// t - start of the last section is off by up to 0.03 s: at_time(duration()) gave
+// the state that long before the end, moving at 1.2e-7 m/s (fuzz_pose). It must
+// be the last pose at rest.
+TEST(PosePathTest, TheEndOfAVeryLongPathIsAtRest) {
+  PosePathInput in;
+  in.limits.max_linear_velocity << 0.00026755015279206668, 0.0010000000000000007, 0.0010000000000000007;
+  in.limits.max_linear_acceleration << 0.005523496511779513, 0.0010000000000000007, 0.0010000000000000007;
+  in.limits.max_linear_jerk.setConstant(0.0010000000000000007);
+  in.limits.max_angular_velocity = 0.10000000000000005;
+  in.limits.max_angular_acceleration = 0.20000000000000009;
+  in.limits.max_angular_jerk = 0.60000000000000042;
+  auto pose = [](double x, double y, double z, double w, double a, double b, double c) {
+    Pose p;
+    p.position << x, y, z;
+    p.orientation = Eigen::Quaterniond(w, a, b, c);
+    return p;
+  };
+  in.poses = {pose(99101090025.666931, 99101090025.666931, 99101090025.666931, 0, 0.51441560974561762,
+                   0.51441560974561762, 0.68611453919887821),
+              pose(99101090025.667618, 4.9406564584124654e-324, 99101090025.66745, -2.5720780487280884e-16,
+                   0.51441560974561729, 0.51441560974561762, 0.68611453919887844),
+              pose(99101090025.668274, 99101090025.667816, 99101090025.668106, -0.34047585865469376,
+                   0.19072520569255513, -0.30867091903143806, 0.86742282038874741)};
+  PosePathTrajectory t;
+  ASSERT_EQ(plan_pose_path(in, t), Result::Finished);
+  ASSERT_GT(t.duration(), 1e14);
+  const PoseState e = t.at_time(t.duration());
+  EXPECT_LE(e.twist.linear.norm(), 1e-11) << e.twist.linear.transpose();
+  EXPECT_LE(e.twist.angular.norm(), 1e-11) << e.twist.angular.transpose();
+  EXPECT_TRUE(PoseNear(e.pose, in.poses.back(), 1e-8 * 2e11, 1e-8));
+}
+
 TEST(PosePathTest, BadPathsAreReported) {
   PosePathInput in = paper_path();
   PosePathTrajectory t;

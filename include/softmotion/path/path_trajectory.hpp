@@ -67,14 +67,13 @@ class PathTrajectory {
                Vector<N>& jerk) const noexcept {
     const int k = section_at(t);
     const Trajectory<N>& s = sections_[static_cast<std::size_t>(k)];
-    const double local = std::clamp(t - starts_[static_cast<std::size_t>(k)], 0.0, s.duration());
-    s.at_time(local, position, velocity, acceleration, jerk);
+    s.at_time(local_time(k, t), position, velocity, acceleration, jerk);
   }
   /// Position of every axis at `t` [s].
   void at_time(double t, Vector<N>& position) const noexcept {
     const int k = section_at(t);
     const Trajectory<N>& s = sections_[static_cast<std::size_t>(k)];
-    s.at_time(std::clamp(t - starts_[static_cast<std::size_t>(k)], 0.0, s.duration()), position);
+    s.at_time(local_time(k, t), position);
   }
 
   /// Position extrema of `axis` over the whole path, with their times.
@@ -109,6 +108,16 @@ class PathTrajectory {
  private:
   friend struct detail::PathTrajectoryAccess<N>;
   double last_duration() const noexcept { return sections_.back().duration(); }
+  // Time within section k, clamped to it; from duration() on exactly the last
+  // section's end: t - start carries the rounding of t (0.03 s at 2e14 s, a path
+  // of slow limits in fuzzing), which at_time(duration()) must not turn into a
+  // velocity at the end.
+  double local_time(int k, double t) const noexcept {
+    const Trajectory<N>& s = sections_[static_cast<std::size_t>(k)];
+    if (static_cast<std::size_t>(k) + 1 == sections_.size() && t >= duration()) return s.duration();
+    return std::clamp(t - starts_[static_cast<std::size_t>(k)], 0.0, s.duration());
+  }
+
   int section_at(double t) const noexcept {
     // Last section starting at or before t (binary search; at least one section).
     const auto it = std::upper_bound(starts_.begin(), starts_.end(), t);
