@@ -55,15 +55,44 @@ bool safety_net_duration(const Prepared& pr, double& T_out) noexcept {
   return false;
 }
 
+// The longest duration for which holding the start state (hold_for) stays within
+// the end tolerances, for a start already at its target within them (the zero
+// candidate of sorted_candidates); 0 when it cannot be held at all.
+double hold_end(const Prepared& pr, double limit) noexcept {
+  Candidate c;
+  if (hold_for(pr.q, limit, pr.tol, c)) return limit;
+  double lo = 0, hi = limit;  // the drift grows with the duration: one crossing
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (hold_for(pr.q, mid, pr.tol, c) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSet& ds) noexcept {
   ds = DurationSet{};
   ds.t_min = list.c[0].duration;
   // Each gap between consecutive extremal durations is either wholly feasible or
   // wholly blocked (docs/math/duration_sets.md); its midpoint decides which.
-  Interval blocked[CandidateList::kMax];
+  // One exception: a start already at its target within the tolerances (the zero
+  // candidate, duration 0) that moves can hold its state only while its drift
+  // stays within them (fuzzing: v = v_max = 1e-3 at p = 1e4, where the position
+  // tolerance is 1e-4, holds for 0.097 s, and the first exact motion takes 0.147
+  // s). That hold's end is a breakpoint of its own.
+  double at[CandidateList::kMax + 1];
+  int n = 0;
+  for (int i = 0; i < list.n; ++i) {
+    at[n++] = list.c[i].duration;
+    if (i == 0 && list.c[0].duration == 0 && (pr.q.v0 != 0 || pr.q.a0 != 0)) {
+      const double next = list.n > 1 ? list.c[1].duration : 1.0;
+      const double h = hold_end(pr, next);
+      if (h > 0 && h < next) at[n++] = h;
+    }
+  }
+  Interval blocked[CandidateList::kMax + 1];
   int nb = 0;
-  for (int i = 0; i + 1 < list.n; ++i) {
-    const double lo = list.c[i].duration, hi = list.c[i + 1].duration;
+  for (int i = 0; i + 1 < n; ++i) {
+    const double lo = at[i], hi = at[i + 1];
     if (feasible_after_brake(pr, 0.5 * (lo + hi))) continue;
     if (nb > 0 && blocked[nb - 1].hi == lo) {
       // Two blocked gaps around one extremal duration: an isolated feasible
@@ -77,8 +106,10 @@ void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSe
   // Beyond the last extremal duration the status no longer changes. It is
   // feasible, except on a forward-only axis whose target lies nearer than the
   // stop-and-go motion: that axis cannot wait, so its feasible set is bounded.
-  if (pr.q.v_min == 0) {
-    const double last = list.c[list.n - 1].duration;
+  if (pr.q.v_min == 0 || (n == 2 && list.n == 1)) {
+    // (A moving start held within the tolerances and no exact motion at all: after
+    // the hold nothing is feasible either.)
+    const double last = at[n - 1];
     if (!feasible_after_brake(pr, 2 * last + 1)) {
       const double inf = std::numeric_limits<double>::infinity();
       if (nb > 0 && blocked[nb - 1].hi == last) {
