@@ -247,7 +247,13 @@ bool hold_for(const Problem1& q, double T, const Tolerances& tol, Candidate& c) 
   c.n = 0;
   c.family = Family::Scaled;
   c.push(T, 0.0);
-  return is_valid(c, q, tol);
+  // A held start drifts toward the tolerances' bound, and the duration set puts
+  // an edge where the hold stops being accepted (fill_duration_set), which the
+  // fuzzers probe: at the bound itself the rounding of an independent check (5e-17
+  // on an error of 1e-8) decided. The hold keeps a margin of 1e-6 of each bound.
+  constexpr double kMargin = 1 - 1e-6;
+  return is_valid(c, q, tol) && std::fabs(c.end_p - q.D) <= kMargin * tol.p &&
+         std::fabs(c.end_v - q.vf) <= kMargin * tol.v && std::fabs(c.end_a - q.af) <= kMargin * tol.a;
 }
 
 bool feasible_after_brake(const Prepared& pr, double T) noexcept {
