@@ -69,17 +69,13 @@ double hold_end(const Prepared& pr, double limit) noexcept {
   return lo;
 }
 
-void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSet& ds) noexcept {
-  ds = DurationSet{};
-  ds.t_min = list.c[0].duration;
-  // Each gap between consecutive extremal durations is either wholly feasible or
-  // wholly blocked (docs/math/duration_sets.md); its midpoint decides which.
-  // One exception: a start already at its target within the tolerances (the zero
-  // candidate, duration 0) that moves can hold its state only while its drift
-  // stays within them (fuzzing: v = v_max = 1e-3 at p = 1e4, where the position
-  // tolerance is 1e-4, holds for 0.097 s, and the first exact motion takes 0.147
-  // s). That hold's end is a breakpoint of its own.
-  double at[CandidateList::kMax + 1];
+// The durations at which the feasibility of a problem can change: its extremal
+// durations (the sorted candidates), and, for a start already at its target
+// within the tolerances (the zero candidate, duration 0) that moves, the end of
+// the hold of its state: it can hold only while its drift stays within them
+// (fuzzing: v = v_max = 1e-3 at p = 1e4, where the position tolerance is 1e-4,
+// holds for 0.097 s, and the first exact motion takes 0.147 s).
+int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* at) noexcept {
   int n = 0;
   for (int i = 0; i < list.n; ++i) {
     at[n++] = list.c[i].duration;
@@ -89,6 +85,26 @@ void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSe
       if (h > 0 && h < next) at[n++] = h;
     }
   }
+  return n;
+}
+
+// Beyond the last breakpoint the status no longer changes. It is feasible, except
+// on a forward-only axis whose target lies nearer than the stop-and-go motion
+// (that axis cannot wait, so its feasible set is bounded), or for a moving start
+// held within the tolerances without any exact motion (after the hold nothing is
+// feasible either).
+bool tail_blocked(const Prepared& pr, const CandidateList& list, const double* at, int n) noexcept {
+  if (!(pr.q.v_min == 0 || (n == 2 && list.n == 1))) return false;
+  return !feasible_after_brake(pr, 2 * at[n - 1] + 1);
+}
+
+void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSet& ds) noexcept {
+  ds = DurationSet{};
+  ds.t_min = list.c[0].duration;
+  // Each gap between consecutive breakpoints is either wholly feasible or wholly
+  // blocked (docs/math/duration_sets.md); its midpoint decides which.
+  double at[CandidateList::kMax + 1];
+  const int n = duration_breakpoints(pr, list, at);
   Interval blocked[CandidateList::kMax + 1];
   int nb = 0;
   for (int i = 0; i + 1 < n; ++i) {
@@ -103,21 +119,14 @@ void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSe
       blocked[nb++] = Interval{lo, hi};
     }
   }
-  // Beyond the last extremal duration the status no longer changes. It is
-  // feasible, except on a forward-only axis whose target lies nearer than the
-  // stop-and-go motion: that axis cannot wait, so its feasible set is bounded.
-  if (pr.q.v_min == 0 || (n == 2 && list.n == 1)) {
-    // (A moving start held within the tolerances and no exact motion at all: after
-    // the hold nothing is feasible either.)
+  if (tail_blocked(pr, list, at, n)) {
     const double last = at[n - 1];
-    if (!feasible_after_brake(pr, 2 * last + 1)) {
-      const double inf = std::numeric_limits<double>::infinity();
-      if (nb > 0 && blocked[nb - 1].hi == last) {
-        blocked[nb - 1].hi = inf;
-        ++stats().isolated_points;
-      } else {
-        blocked[nb++] = Interval{last, inf};
-      }
+    const double inf = std::numeric_limits<double>::infinity();
+    if (nb > 0 && blocked[nb - 1].hi == last) {
+      blocked[nb - 1].hi = inf;
+      ++stats().isolated_points;
+    } else {
+      blocked[nb++] = Interval{last, inf};
     }
   }
   if (nb > DurationSet::kMaxBlocked) {
@@ -128,6 +137,32 @@ void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSe
   }
   ds.n_blocked = nb;
   for (int i = 0; i < nb; ++i) ds.blocked[i] = blocked[i];
+}
+
+// The blocked stretch of the duration set that contains T (after the brake), with
+// the feasibility tests of the gaps from T's on only, as fill_duration_set would
+// find it: 1 with the stretch (its upper end exact, its lower end that of T's gap),
+// 0 when T is feasible (a breakpoint itself, or in a feasible gap), -1 when T lies
+// before the first breakpoint.
+int blocked_stretch(const Prepared& pr, const CandidateList& list, double T, Interval& out) noexcept {
+  double at[CandidateList::kMax + 1];
+  const int n = duration_breakpoints(pr, list, at);
+  if (T < at[0]) return -1;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (T > at[n - 1]) {
+    if (!tail_blocked(pr, list, at, n)) return 0;
+    out = Interval{at[n - 1], inf};
+    return 1;
+  }
+  int k = 0;
+  while (k + 1 < n && !(T < at[k + 1])) ++k;
+  if (T == at[k] || k + 1 == n) return 0;
+  if (feasible_after_brake(pr, 0.5 * (at[k] + at[k + 1]))) return 0;
+  out = Interval{at[k], at[k + 1]};
+  int j = k + 1;
+  while (j + 1 < n && !feasible_after_brake(pr, 0.5 * (at[j] + at[j + 1]))) out.hi = at[++j];
+  if (j + 1 == n && tail_blocked(pr, list, at, n)) out.hi = inf;
+  return 1;
 }
 
 }  // namespace
@@ -292,6 +327,18 @@ Result detail::solve_min_time_prevalidated(const AxisProblem& problem, Profile& 
 Result detail::solve_min_time_keep(const AxisProblem& problem, Profile& profile, DurationSet* durations,
                                    PreparedAxis& keep) noexcept {
   return detail::min_time(problem, profile, durations, true, &keep);
+}
+
+int detail::blocked_stretch_kept(const PreparedAxis& prepared, double duration, Interval& stretch) noexcept {
+  const Prepared& pr = kept(prepared);
+  CandidateList list;
+  if (sorted_candidates(pr, list, Types::Both, false) == 0) return -1;
+  const int r = blocked_stretch(pr, list, duration - pr.brake.duration, stretch);
+  if (r == 1) {
+    stretch.lo += pr.brake.duration;
+    stretch.hi += pr.brake.duration;
+  }
+  return r;
 }
 
 Result detail::solve_min_time_kept(const PreparedAxis& prepared, Profile& profile, DurationSet* durations) noexcept {

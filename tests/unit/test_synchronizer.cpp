@@ -70,7 +70,7 @@ TEST(SynchronizerTest, BlockedIntervalsPushTheCommonDurationLater) {
 }
 
 TEST(SynchronizerTest, DurationSetsAreComputedWhenNeededOrWhenAskedFor) {
-  // X of the paper's §IV-C transition (optimum 0.833 s, blocked [1.051, 5/3]); Y a
+  // X of the paper's §IV-C transition (optimum 0.833 s, blocked (1.051, 5/3)); Y a
   // move whose optimum (0.852 s) is longer, so step 2 tries X first (most stretched
   // first), and that accepts the common duration at once: it never needs its set.
   Input<2> in;
@@ -84,8 +84,11 @@ TEST(SynchronizerTest, DurationSetsAreComputedWhenNeededOrWhenAskedFor) {
   Trajectory<2> t;
   ASSERT_EQ(calculate(in, t), Result::Finished);
   EXPECT_NEAR(t.duration(), 5.0 / 3.0, 1e-9);
-  EXPECT_TRUE(t.has_duration_set(0));  // step 2 refused 1.2 s: its set was needed
-  EXPECT_EQ(t.duration_set(0).n_blocked, 1);
+  // Step 2 refused 1.2 s on X: only the blocked stretch around 1.2 s was computed
+  // (the rest of X's set was not needed), so its set is not reported as known.
+  EXPECT_FALSE(t.has_duration_set(0));
+  ASSERT_EQ(t.duration_set(0).n_blocked, 1);
+  EXPECT_NEAR(t.duration_set(0).blocked[0].hi, 5.0 / 3.0, 1e-10);
   EXPECT_FALSE(t.has_duration_set(1));
   EXPECT_DOUBLE_EQ(t.duration_set(1).t_min, t.independent_min_durations()[1]);
 

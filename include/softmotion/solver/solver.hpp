@@ -80,6 +80,14 @@ namespace detail {
 /// the problem it was prepared from. `cheap_only` as solve_for_duration_cheap_prevalidated.
 [[nodiscard]] SOFTMOTION_API Result solve_min_time_kept(const PreparedAxis& prepared, Profile& profile,
                                                         DurationSet* durations) noexcept;
+/// The blocked stretch of the kept problem's duration set that contains
+/// `duration`, computed without the rest of the set (the feasibility of the
+/// other gaps between extremal durations is not tested): 1 with `stretch` (its
+/// upper end as the full set has it, its lower end that of the gap containing
+/// `duration`), 0 when `duration` is feasible by the set, -1 when undecided (no
+/// extremal, or before the first): compute the whole set then.
+[[nodiscard]] SOFTMOTION_API int blocked_stretch_kept(const PreparedAxis& prepared, double duration,
+                                                      Interval& stretch) noexcept;
 [[nodiscard]] SOFTMOTION_API Result solve_for_duration_kept(const PreparedAxis& prepared, double duration,
                                                             Profile& profile, bool cheap_only) noexcept;
 /// True when the problem, or a motion of `duration` [s] for it, lies beyond the

@@ -425,13 +425,31 @@ template <int N>
         ri = kept(i) ? detail::solve_for_duration_kept(Access::prepared(traj, i), T, Access::profile(traj, i), true)
                      : detail::solve_for_duration_cheap_prevalidated(problem_of(i), T, Access::profile(traj, i));
         if (ri == Result::Working) {
-          const Result rs = ensure_set(i);
-          if (rs != Result::Finished) return fail(rs, Field::TargetPosition, i, in.target_position[i]);
-          if (Access::set(traj, i).contains(T)) {
+          // The blocked stretch around T alone when it can be had (the rest of the
+          // set's gaps are not tested: a twentieth of a 7-axis worst case); it
+          // joins the axis's set, which stays not known (has_duration_set false).
+          DurationSet& set = Access::set(traj, i);
+          Interval stretch;
+          const int b = kept(i) && set.n_blocked < DurationSet::kMaxBlocked
+                            ? detail::blocked_stretch_kept(Access::prepared(traj, i), T, stretch)
+                            : -1;
+          if (b == 0) {
             ri = solve_at(i, T);
-          } else {
+          } else if (b == 1) {
+            const double floor = set.n_blocked > 0 ? set.blocked[set.n_blocked - 1].hi : set.t_min;
+            if (stretch.lo < floor) stretch.lo = floor;
+            if (stretch.hi > stretch.lo) set.blocked[set.n_blocked++] = stretch;
             ri = Result::ErrorDurationInfeasible;
             refused_by_set = true;
+          } else {
+            const Result rs = ensure_set(i);
+            if (rs != Result::Finished) return fail(rs, Field::TargetPosition, i, in.target_position[i]);
+            if (set.contains(T)) {
+              ri = solve_at(i, T);
+            } else {
+              ri = Result::ErrorDurationInfeasible;
+              refused_by_set = true;
+            }
           }
         }
       } else {

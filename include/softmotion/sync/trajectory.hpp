@@ -82,7 +82,8 @@ class Trajectory {
   [[nodiscard]] const Profile& profile(int axis) const noexcept { return profiles_[static_cast<std::size_t>(axis)]; }
   /// Feasible durations of `axis` on its own (ALGORITHM.md §6). With Phase
   /// synchronisation, the set of the straight-line motion. Exact when
-  /// `has_duration_set(axis)`; otherwise only its `t_min` is meaningful (the
+  /// `has_duration_set(axis)`; otherwise its `t_min` and, at most, the blocked
+  /// stretches that refused a common duration the calculation tried (the
   /// calculation did not need the rest: ask for Input::duration_sets = All).
   [[nodiscard]] const DurationSet& duration_set(int axis) const noexcept {
     return sets_[static_cast<std::size_t>(axis)];
