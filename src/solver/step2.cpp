@@ -131,7 +131,9 @@ Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profil
   Candidate slow;
   // Cheap first try (no extremal profiles): the slowing velocity motion bracketed
   // by v_min and v_max. Rest-to-rest motions prefer the time-scaled optimum below.
-  if (!rest_to_rest && slow_cruise_within_limits(q, T, pr.tol, slow)) {
+  // (Cheap only: Newton alone; the bracketed search it falls back to is decided
+  // by the duration set just as well.)
+  if (!rest_to_rest && slow_cruise_within_limits(q, T, pr.tol, slow, !cheap_only)) {
     ++stats().slow_cruise;
     build_profile(pr, slow, profile);
     return Result::Finished;
