@@ -200,13 +200,12 @@ Result for_duration_prepared(const Prepared& pr, double duration, Profile& profi
   return detail::check_beyond_range(pr, detail::profile_for_duration(pr, T, profile, cheap_only), profile);
 }
 
-Result for_duration(const AxisProblem& problem, double duration, Profile& profile, bool validated,
-                    bool cheap_only = false) noexcept {
+Result for_duration(const AxisProblem& problem, double duration, Profile& profile, bool validated) noexcept {
   if (!std::isfinite(duration) || duration < 0) return Result::ErrorInvalidDuration;
   detail::Prepared pr;
   const Result r = detail::prepare(problem, pr, validated);
   if (r != Result::Finished) return r;
-  return for_duration_prepared(pr, duration, profile, cheap_only);
+  return for_duration_prepared(pr, duration, profile, false);
 }
 
 }  // namespace
@@ -228,11 +227,6 @@ Result detail::solve_for_duration_kept(const PreparedAxis& prepared, double dura
                                        bool cheap_only) noexcept {
   if (!std::isfinite(duration) || duration < 0) return Result::ErrorInvalidDuration;
   return detail::for_duration_prepared(kept(prepared), duration, profile, cheap_only);
-}
-
-Result detail::solve_for_duration_cheap_prevalidated(const AxisProblem& problem, double duration,
-                                                     Profile& profile) noexcept {
-  return detail::for_duration(problem, duration, profile, true, true);
 }
 
 }  // namespace softmotion

@@ -242,6 +242,8 @@ int sweep_one_axis(const std::string& family, long long cases, std::uint64_t see
 
 /// One input as a line of the CLI's JSON Lines format (17 significant digits), so
 /// that a slow case can be replayed with `softmotion solve` or `softmotion bench`.
+/// (`duration_sets = All`, which the sweep draws for a fifth of the inputs, has no
+/// CLI key: such a line replays without it, computing fewer sets.)
 template <int N>
 void print_input_json(std::FILE* out, const Input<N>& in) {
   auto vec = [&](const char* key, const Vector<N>& v) {
@@ -270,6 +272,10 @@ void print_input_json(std::FILE* out, const Input<N>& in) {
       std::fprintf(out, "%s\"%s\"", i ? "," : "", velocity ? "velocity" : "position");
     }
     std::fprintf(out, "]");
+  }
+  if (in.norm_limits) {
+    std::fprintf(out, ",\"norm_limits\":{\"max_velocity\":%.17g,\"max_acceleration\":%.17g,\"max_jerk\":%.17g}",
+                 in.norm_limits->max_velocity, in.norm_limits->max_acceleration, in.norm_limits->max_jerk);
   }
   std::fprintf(out, ",\"minimum_duration\":%.17g", in.minimum_duration);
   if (in.duration_discretization == DurationDiscretization::Discrete) {

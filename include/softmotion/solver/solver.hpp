@@ -65,19 +65,17 @@ namespace detail {
                                                                 DurationSet* durations = nullptr) noexcept;
 [[nodiscard]] SOFTMOTION_API Result solve_for_duration_prevalidated(const AxisProblem& problem, double duration,
                                                                     Profile& profile) noexcept;
-/// solve_for_duration_prevalidated with the cheap shapes only (closed forms, the
-/// slowing velocity motion within the limits): Working when they do not fit,
-/// without computing the extremal profiles of that duration. The N-axis layer
-/// then decides by the axis's duration set, which a refusal needs anyway.
-[[nodiscard]] SOFTMOTION_API Result solve_for_duration_cheap_prevalidated(const AxisProblem& problem,
-                                                                          double duration, Profile& profile) noexcept;
 /// solve_min_time_prevalidated that also keeps the axis's set-up in `keep`
 /// (`keep.ready` false when it took the rest-to-rest lane, which needs none).
 [[nodiscard]] SOFTMOTION_API Result solve_min_time_keep(const AxisProblem& problem, Profile& profile,
                                                         DurationSet* durations, PreparedAxis& keep) noexcept;
 /// Step 1 (with its duration set when `durations` is given) and step 2 on a kept
 /// set-up (`prepared.ready`): the same answers as the *_prevalidated functions for
-/// the problem it was prepared from. `cheap_only` as solve_for_duration_cheap_prevalidated.
+/// the problem it was prepared from. `cheap_only`: step 2 with the cheap shapes
+/// only (closed forms, the slowing velocity motion within the limits by Newton),
+/// answering Working when they do not fit, without computing the extremal
+/// profiles of that duration; the N-axis layer then decides by the axis's
+/// duration set, which a refusal needs anyway.
 [[nodiscard]] SOFTMOTION_API Result solve_min_time_kept(const PreparedAxis& prepared, Profile& profile,
                                                         DurationSet* durations) noexcept;
 /// The blocked stretch of the kept problem's duration set that contains

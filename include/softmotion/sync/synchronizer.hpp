@@ -372,9 +372,9 @@ template <int N>
     return Result::Finished;
   }
   // The smallest duration >= T that every synchronised axis accepts. An axis
-  // without a set accepts T when step 2 succeeds at T; when it refuses, its set
-  // is computed and T moves past the blocked interval. Each axis can only push T
-  // later, so this terminates.
+  // without a set accepts T when step 2 succeeds at T; when it refuses, the
+  // blocked stretch of its set around T (or the whole set) is computed and T
+  // moves past it. Each axis can only push T later, so this terminates.
   // Step 2 is tried on the most stretched axes first (shortest own optimum): they
   // are the ones whose blocked intervals refuse T, and each refusal moves T and
   // makes every profile computed before it wasted work (the 7-axis worst cases:
@@ -417,20 +417,20 @@ template <int N>
       // optimum is longer still gets it, unsynchronised or alone).
       if (T > tolerance::kMaxDuration) return fail(Result::ErrorNoCommonDuration, Field::Duration, i, T);
       Result ri;
-      if (validated && !velocity_axis(i) && !traj.has_duration_set(i) && !lasts(Access::min_durations(traj)[i], T)) {
+      if (kept(i) && !traj.has_duration_set(i) && !lasts(Access::min_durations(traj)[i], T)) {
         // The cheap shapes first; when they do not fit, the duration set decides
         // (a refusal needs it anyway, and it costs about what the extremal
         // profiles of step 2 would: the refusals are a 7-axis calculation's worst
-        // case).
-        ri = kept(i) ? detail::solve_for_duration_kept(Access::prepared(traj, i), T, Access::profile(traj, i), true)
-                     : detail::solve_for_duration_cheap_prevalidated(problem_of(i), T, Access::profile(traj, i));
+        // case). (An axis without a kept set-up took the rest-to-rest lane, so
+        // its set is known, or the input was not validated: solve_at below.)
+        ri = detail::solve_for_duration_kept(Access::prepared(traj, i), T, Access::profile(traj, i), true);
         if (ri == Result::Working) {
           // The blocked stretch around T alone when it can be had (the rest of the
           // set's gaps are not tested: a twentieth of a 7-axis worst case); it
           // joins the axis's set, which stays not known (has_duration_set false).
           DurationSet& set = Access::set(traj, i);
           Interval stretch;
-          const int b = kept(i) && set.n_blocked < DurationSet::kMaxBlocked
+          const int b = set.n_blocked < DurationSet::kMaxBlocked
                             ? detail::blocked_stretch_kept(Access::prepared(traj, i), T, stretch)
                             : -1;
           if (b == 0) {
