@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "rest_to_rest.hpp"
+#include "softmotion/core/tolerance.hpp"
 #include "softmotion/solver/solver.hpp"
 
 namespace softmotion {
@@ -113,6 +114,41 @@ bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* ti
   c.end_p = q.D;
   c.end_v = 0;
   c.end_a = 0;
+  return true;
+}
+
+bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& result) noexcept {
+  const State& s = problem.current;
+  const State& f = problem.target;
+  if (s.velocity != 0 || s.acceleration != 0 || f.velocity != 0 || f.acceleration != 0) return false;
+  const AxisLimits& L = problem.limits;
+  detail::Problem1 q{};
+  q.v_max = L.max_velocity;
+  q.v_min = L.min_velocity;
+  q.a_max = L.max_acceleration;
+  q.a_min = L.min_acceleration;
+  q.j = L.max_jerk;
+  q.D = f.position - s.position;
+  // As prepare(): within the position tolerance the motion is empty (general path).
+  const double ps = std::fabs(s.position) > std::fabs(f.position) ? std::fabs(s.position) : std::fabs(f.position);
+  if (!(std::fabs(q.D) > tolerance::scaled(tolerance::kPosition, ps))) return false;
+  // The supported range (beyond_supported_range) of a motion from rest to rest,
+  // whose start and target velocities travel nothing: the limits, the positions
+  // and the displacement (the duration is tested below).
+  auto inside = [](double x, double lo, double hi) { return x >= lo && x <= hi; };
+  if (!(inside(q.v_max, 1e-3, 1e6) && (q.v_min == 0 || inside(-q.v_min, 1e-3, 1e6)) && inside(q.a_max, 1e-3, 1e6) &&
+        inside(-q.a_min, 1e-3, 1e6) && inside(q.j, 1e-3, 1e9) && ps <= 1e6 && std::fabs(q.D) <= 1e4)) {
+    return false;
+  }
+  detail::Candidate c;
+  if (!detail::rest_to_rest_candidate(q, c)) {
+    result = Result::ErrorPositionUnreachable;
+    return true;
+  }
+  if (!(c.duration <= 1e4)) return false;
+  profile.reset(s);
+  profile.append(c.t, c.jerk, c.n);
+  result = Result::Finished;
   return true;
 }
 

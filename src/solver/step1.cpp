@@ -264,37 +264,6 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
   return Result::Finished;
 }
 
-// Rest to rest inside the supported range, validated: the paper's closed form
-// (§III-A.2) without the general set-up (tolerances, brake, relative problem),
-// which costs as much as the closed form itself. False: take the general path
-// (which gives the same closed form, checked beyond the range).
-bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& result) noexcept {
-  const State& s = problem.current;
-  const State& f = problem.target;
-  if (s.velocity != 0 || s.acceleration != 0 || f.velocity != 0 || f.acceleration != 0) return false;
-  const AxisLimits& L = problem.limits;
-  detail::Problem1 q{};
-  q.v_max = L.max_velocity;
-  q.v_min = L.min_velocity;
-  q.a_max = L.max_acceleration;
-  q.a_min = L.min_acceleration;
-  q.j = L.max_jerk;
-  q.D = f.position - s.position;
-  // As prepare(): within the position tolerance the motion is empty (general path).
-  const double ps = std::fabs(s.position) > std::fabs(f.position) ? std::fabs(s.position) : std::fabs(f.position);
-  if (!(std::fabs(q.D) > tolerance::scaled(tolerance::kPosition, ps))) return false;
-  detail::Candidate c;
-  if (!detail::rest_to_rest_candidate(q, c)) {
-    result = Result::ErrorPositionUnreachable;
-    return true;
-  }
-  if (detail::beyond_supported_range(q, s, f.position, 0, 0, c.duration)) return false;
-  profile.reset(s);
-  profile.append(c.t, c.jerk, c.n);
-  result = Result::Finished;
-  return true;
-}
-
 Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durations, bool validated,
                 PreparedAxis* keep = nullptr) noexcept {
   if (!validated) {

@@ -103,23 +103,8 @@ Validation check_brake_range(const State& current, const AxisLimits& L, int axis
 
 }  // namespace detail
 
-namespace {
-// Every value finite and within kMaxMagnitude (false for NaN and ±inf too).
-inline bool in_magnitude(double x) noexcept { return std::fabs(x) <= tolerance::kMaxMagnitude; }
-
-// The common case of validate(AxisLimits) in one pass of comparisons; any
-// failure goes to the field-by-field checks that name the field.
-inline bool limits_plainly_valid(const AxisLimits& l) noexcept {
-  using tolerance::kMinLimit;
-  return in_magnitude(l.max_velocity) && in_magnitude(l.min_velocity) && in_magnitude(l.max_acceleration) &&
-         in_magnitude(l.min_acceleration) && in_magnitude(l.max_jerk) && l.max_velocity >= kMinLimit &&
-         (l.min_velocity == 0 || l.min_velocity <= -kMinLimit) && l.max_acceleration >= kMinLimit &&
-         l.min_acceleration <= -kMinLimit && l.max_jerk >= kMinLimit;
-}
-}  // namespace
-
 Validation validate(const AxisLimits& l, int axis) noexcept {
-  if (limits_plainly_valid(l)) return Validation{};
+  if (detail::limits_plainly_valid(l)) return Validation{};
   const double values[5] = {l.max_velocity, l.min_velocity, l.max_acceleration, l.min_acceleration, l.max_jerk};
   const Field fields[5] = {Field::MaxVelocity, Field::MinVelocity, Field::MaxAcceleration, Field::MinAcceleration,
                            Field::MaxJerk};
@@ -147,8 +132,7 @@ Validation validate(const AxisLimits& l, int axis) noexcept {
 
 Validation validate(const AxisProblem& p, int axis) noexcept {
   Validation v;
-  if (!(in_magnitude(p.current.position) && in_magnitude(p.current.velocity) && in_magnitude(p.current.acceleration) &&
-        in_magnitude(p.target.position) && in_magnitude(p.target.velocity) && in_magnitude(p.target.acceleration))) {
+  if (!detail::states_plainly_valid(p.current, p.target)) {
     v = detail::check_state(p.current, Field::CurrentPosition, axis);
     if (!v.ok()) return v;
     v = detail::check_state(p.target, Field::TargetPosition, axis);

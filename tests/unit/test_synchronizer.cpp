@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "softmotion/softmotion.hpp"
+#include "support/random_problems.hpp"
 #include "support/reference.hpp"
 
 namespace softmotion {
@@ -130,6 +132,124 @@ TEST(SynchronizerTest, DynamicAndFixedAxisCountsAgree) {
   ASSERT_EQ(calculate(d, td), Result::Finished);
   EXPECT_EQ(tf.duration(), td.duration());
   for (int i = 0; i < 3; ++i) EXPECT_EQ(tf.profile(i).phase_count(), td.profile(i).phase_count());
+}
+
+// The one-axis input of a one-axis problem.
+template <int N>
+void fill_one_axis(const AxisProblem& p, Input<N>& in) {
+  in.current_position[0] = p.current.position;
+  in.current_velocity[0] = p.current.velocity;
+  in.current_acceleration[0] = p.current.acceleration;
+  in.target_position[0] = p.target.position;
+  in.target_velocity[0] = p.target.velocity;
+  in.target_acceleration[0] = p.target.acceleration;
+  in.max_velocity[0] = p.limits.max_velocity;
+  in.max_acceleration[0] = p.limits.max_acceleration;
+  in.max_jerk[0] = p.limits.max_jerk;
+  in.min_velocity = Vector<N>::Constant(1, p.limits.min_velocity);
+  in.min_acceleration = Vector<N>::Constant(1, p.limits.min_acceleration);
+}
+
+// calculate answers a lone axis in one pass (detail::lone_axis_lane); a per-axis
+// control interface sends the same input down the general path. Both must give
+// the same trajectory, bit for bit, for every kind of problem, both interfaces,
+// the three modes the lane takes, and minimum durations on either side of the
+// optimum; and the same code and report for inputs the lane hands back.
+TEST(SynchronizerTest, OneAxisLaneAnswersExactlyAsTheGeneralPath) {
+  const std::uint64_t seed = testing::test_seed();
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  testing::Rng rng(seed);
+  const testing::ProblemFamily families[] = {
+      testing::ProblemFamily::RestToRest, testing::ProblemFamily::General,    testing::ProblemFamily::Asymmetric,
+      testing::ProblemFamily::BrakeStart, testing::ProblemFamily::Edge,       testing::ProblemFamily::WideLimits,
+      testing::ProblemFamily::LongDuration};
+  const Synchronization modes[] = {Synchronization::Time, Synchronization::TimeIfNecessary, Synchronization::None};
+  Trajectory<1> lane, general;
+  Trajectory<Dynamic> lane_dynamic(1);
+  long compared = 0, finished = 0, lane_answered = 0;
+  for (testing::ProblemFamily family : families) {
+    for (int k = 0; k < 3000; ++k) {
+      const AxisProblem p = testing::random_problem(rng, family);
+      Input<1> in;
+      fill_one_axis(p, in);
+      in.control_interface = rng.chance(0.3) ? ControlInterface::Velocity : ControlInterface::Position;
+      in.synchronization = modes[rng.integer(0, 2)];
+      if (rng.chance(0.2)) in.minimum_duration = rng.uniform(0, 5);
+      Input<1> via_general = in;
+      via_general.per_axis_control_interface = std::array<ControlInterface, 1>{in.control_interface};
+      Input<Dynamic> in_dynamic(1);
+      fill_one_axis(p, in_dynamic);
+      in_dynamic.control_interface = in.control_interface;
+      in_dynamic.synchronization = in.synchronization;
+      in_dynamic.minimum_duration = in.minimum_duration;
+      Validation report_lane, report_general;
+      const Result r = calculate(in, lane, &report_lane);
+      ASSERT_EQ(r, calculate(via_general, general, &report_general)) << testing::describe_problem(p);
+      ASSERT_EQ(r, calculate(in_dynamic, lane_dynamic)) << testing::describe_problem(p);
+      ++compared;
+      Trajectory<1> direct;  // the lane itself answered this input (else the comparison proves nothing)
+      const bool answered = detail::lone_axis_lane(in, direct);
+      lane_answered += answered;
+      if (answered) {
+        ASSERT_EQ(r, Result::Finished);
+      }
+      if (r != Result::Finished) {
+        EXPECT_EQ(report_lane.field, report_general.field) << testing::describe_problem(p);
+        EXPECT_EQ(report_lane.axis, report_general.axis) << testing::describe_problem(p);
+        continue;
+      }
+      ++finished;
+      {
+        const Trajectory<1>* t = &general;
+        ASSERT_EQ(lane.duration(), t->duration()) << testing::describe_problem(p);
+        ASSERT_EQ(lane.independent_min_durations()[0], t->independent_min_durations()[0]);
+        ASSERT_EQ(lane.synchronization(), t->synchronization());
+        ASSERT_EQ(lane.has_duration_set(0), t->has_duration_set(0));
+        ASSERT_EQ(lane.duration_set(0).t_min, t->duration_set(0).t_min);
+        ASSERT_EQ(lane.duration_set(0).n_blocked, t->duration_set(0).n_blocked);
+        const Profile& a = lane.profile(0);
+        const Profile& b = t->profile(0);
+        ASSERT_EQ(a.phase_count(), b.phase_count()) << testing::describe_problem(p);
+        ASSERT_EQ(a.brake_phase_count(), b.brake_phase_count());
+        for (int i = 0; i <= a.phase_count(); ++i) {
+          ASSERT_EQ(a.phase_start_state(i).position, b.phase_start_state(i).position) << testing::describe_problem(p);
+          ASSERT_EQ(a.phase_start_state(i).velocity, b.phase_start_state(i).velocity);
+          ASSERT_EQ(a.phase_start_state(i).acceleration, b.phase_start_state(i).acceleration);
+          if (i < a.phase_count()) {
+            ASSERT_EQ(a.phase(i).duration, b.phase(i).duration);
+            ASSERT_EQ(a.phase(i).jerk, b.phase(i).jerk);
+          }
+        }
+      }
+      ASSERT_EQ(lane.duration(), lane_dynamic.duration());
+      ASSERT_EQ(lane.profile(0).phase_count(), lane_dynamic.profile(0).phase_count());
+    }
+  }
+  std::printf("%ld inputs compared, %ld finished, %ld by the lane\n", compared, finished, lane_answered);
+  EXPECT_GT(lane_answered, finished * 3 / 4);
+
+  // Inputs the lane hands back: the general path's report, field and axis 0.
+  Input<1> bad;
+  bad.max_velocity[0] = 1;
+  bad.max_acceleration[0] = 1;
+  bad.max_jerk[0] = 1;
+  bad.current_velocity[0] = std::numeric_limits<double>::quiet_NaN();
+  Validation v;
+  EXPECT_EQ(calculate(bad, lane, &v), Result::ErrorNotFinite);
+  EXPECT_EQ(v.field, Field::CurrentVelocity);
+  EXPECT_EQ(v.axis, 0);
+  bad.current_velocity[0] = 0;
+  bad.target_velocity[0] = 2;
+  EXPECT_EQ(calculate(bad, lane, &v), Result::ErrorTargetOutsideLimits);
+  EXPECT_EQ(v.field, Field::TargetVelocity);
+  bad.target_velocity[0] = 0;
+  bad.min_velocity = Vector<1>::Constant(0.0);
+  bad.target_position[0] = -1;
+  EXPECT_EQ(calculate(bad, lane, &v), Result::ErrorPositionUnreachable);
+  bad.target_position[0] = 1;
+  bad.minimum_duration = 1e7;
+  EXPECT_EQ(calculate(bad, lane, &v), Result::ErrorInvalidDuration);
+  EXPECT_EQ(v.field, Field::MinimumDuration);
 }
 
 TEST(SynchronizerTest, PhaseFallsBackToTimeOnNonCollinearDataAndSaysSo) {

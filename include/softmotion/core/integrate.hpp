@@ -1,6 +1,7 @@
 // softmotion — exact integration of one constant-jerk phase (ALGORITHM.md §1).
 #pragma once
 
+#include "softmotion/core/magnitude.hpp"
 #include "softmotion/core/state.hpp"
 
 namespace softmotion {
@@ -12,11 +13,9 @@ namespace softmotion {
 /// 1e-16 in floating point; over a cruise of hours that residue would drift the
 /// velocity past its limit. Zero is the only value snapped.
 [[nodiscard]] constexpr double accumulate_acceleration(double a, double t, double j) noexcept {
-  const double r = a + t * j;
-  const double ar = a < 0 ? -a : a;
-  const double tj = t * j < 0 ? -(t * j) : t * j;
-  const double rr = r < 0 ? -r : r;
-  return rr <= 7.2e-15 * (ar + tj) ? 0.0 : r;  // 32 ulps of the summands
+  const double tj = t * j;
+  const double r = a + tj;
+  return detail::magnitude(r) <= 7.2e-15 * (detail::magnitude(a) + detail::magnitude(tj)) ? 0.0 : r;  // 32 ulps
 }
 
 /// State after `t` seconds of constant jerk `j` from `s`

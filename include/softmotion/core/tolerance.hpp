@@ -4,6 +4,8 @@
 // meets them, and the property tests check exactly these bounds.
 #pragma once
 
+#include "softmotion/core/magnitude.hpp"
+
 namespace softmotion::tolerance {
 
 /// Allowed end-state error for inputs of order 1 in SI units. Each bound is
@@ -68,7 +70,7 @@ inline constexpr double kQuaternionNorm = 1e-6;
 
 /// `tol * max(1, |reference|)`.
 [[nodiscard]] constexpr double scaled(double tol, double reference) noexcept {
-  const double r = reference < 0 ? -reference : reference;
+  const double r = detail::magnitude(reference);
   return r > 1.0 ? tol * r : tol;
 }
 

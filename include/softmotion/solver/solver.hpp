@@ -103,6 +103,15 @@ namespace detail {
                                                                              double target_acceleration,
                                                                              const AxisLimits& limits, double duration,
                                                                              Profile& profile) noexcept;
+/// One axis validated and solved in one pass, as `calculate` answers a single
+/// axis at its own optimum: `Finished` with the time-optimal profile (position
+/// interface: the target position is the problem's; velocity interface: the
+/// problem's target position equals its start), `keep` set up as
+/// solve_min_time_keep leaves it. Any other answer (an input the one-pass checks
+/// do not plainly accept, or a refusal) means "take the general path", which
+/// validates field by field and names the field and the axis.
+[[nodiscard]] SOFTMOTION_API Result solve_lone_axis(const AxisProblem& problem, bool velocity, Profile& profile,
+                                                    PreparedAxis& keep) noexcept;
 }  // namespace detail
 
 /// Velocity interface (paper §IV-B, ALGORITHM.md §4.3): the time-optimal motion

@@ -67,6 +67,53 @@ inline double next_multiple(double T, double dt) noexcept {
   return (k > 0 ? k : 0.0) * dt;
 }
 
+/// A single axis at its own optimum, validated and solved in one pass
+/// (solve_lone_axis): the commonest call, for which the general path's
+/// bookkeeping cost as much as the closed form. True when it answered (the
+/// trajectory filled as the general path fills it); false: take the general path
+/// (several axes, options that shape the duration, an input that is not plainly
+/// valid, or a refusal, which the general path reports with its field).
+template <int N>
+bool lone_axis_lane(const Input<N>& in, Trajectory<N>& traj) noexcept {
+  using Access = TrajectoryAccess<N>;
+  if constexpr (N == Dynamic) {
+    const Vector<N>* vectors[9] = {&in.current_position, &in.current_velocity, &in.current_acceleration,
+                                   &in.target_position,  &in.target_velocity,  &in.target_acceleration,
+                                   &in.max_velocity,     &in.max_acceleration, &in.max_jerk};
+    for (const Vector<N>* v : vectors) {
+      if (v->size() != 1) return false;
+    }
+    if ((in.min_velocity && in.min_velocity->size() != 1) || (in.min_acceleration && in.min_acceleration->size() != 1) ||
+        traj.axes() != 1) {
+      return false;
+    }
+  }
+  if (in.norm_limits || in.per_axis_control_interface ||
+      in.duration_discretization != DurationDiscretization::Continuous || in.duration_sets != DurationSets::AsNeeded ||
+      !(in.synchronization == Synchronization::Time || in.synchronization == Synchronization::TimeIfNecessary ||
+        in.synchronization == Synchronization::None) ||
+      !(in.control_interface == ControlInterface::Position || in.control_interface == ControlInterface::Velocity) ||
+      !(in.minimum_duration >= 0 && in.minimum_duration <= tolerance::kMaxDuration)) {
+    return false;
+  }
+  const bool velocity = in.control_interface == ControlInterface::Velocity;
+  // A velocity axis ignores its target position, which validate() still checks.
+  if (velocity && !(std::fabs(in.target_position[0]) <= tolerance::kMaxMagnitude)) return false;
+  const AxisProblem ap = axis_problem(in, 0);
+  Profile& prof = Access::profile(traj, 0);
+  if (solve_lone_axis(ap, velocity, prof, Access::prepared(traj, 0)) != Result::Finished) return false;
+  const double T = prof.duration();
+  if (!(T >= in.minimum_duration)) return false;
+  // A motion that starts or ends at rest can wait there: its set is [T, inf).
+  const bool at_rest = (ap.current.velocity == 0 && ap.current.acceleration == 0) ||
+                       (ap.target.velocity == 0 && ap.target.acceleration == 0);
+  Access::set(traj, 0) = DurationSet{T, 0, {}};
+  Access::set_known(traj, 0, at_rest);
+  Access::min_durations(traj)[0] = T;
+  Access::finish(traj, T, in.synchronization, false);
+  return true;
+}
+
 }  // namespace detail
 
 /// Check an input: sizes, finite values, limits, targets, options. Never allocates.
@@ -177,6 +224,7 @@ template <int N>
     if (details) *details = Validation{r, f, axis, value, 0.0};
     return r;
   };
+  if (in.axes() == 1 && detail::lone_axis_lane(in, traj)) return Result::Finished;
   const Validation v = validate(in);
   if (!v.ok()) {
     if (details) *details = v;
