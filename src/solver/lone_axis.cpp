@@ -16,19 +16,21 @@ namespace softmotion::detail {
 Result solve_lone_axis(const AxisProblem& p, bool velocity, Profile& profile, PreparedAxis& keep) noexcept {
   const State& s = p.current;
   const State& f = p.target;
-  if (!states_plainly_valid(s, f) || !limits_plainly_valid(p.limits)) return Result::Working;
   // A target at rest and a start at rest lie inside any valid limits (validate()'s
   // last two checks pass without computing anything).
   const bool target_at_rest = f.velocity == 0 && f.acceleration == 0;
   const bool start_at_rest = s.velocity == 0 && s.acceleration == 0;
-  if (!target_at_rest && !check_target_kinematics(f.velocity, f.acceleration, p.limits, 0).ok()) return Result::Working;
-  if (!start_at_rest && !check_brake_range(s, p.limits, 0).ok()) return Result::Working;
-  if (velocity) return solve_velocity_prevalidated(s, f.velocity, f.acceleration, p.limits, profile, nullptr);
-  if (start_at_rest && target_at_rest) {
+  if (!velocity && start_at_rest && target_at_rest) {
+    // rest_to_rest_lane answers only inside the supported range, whose bounds on
+    // the limits and positions imply everything validate() asks of such a problem.
     keep.ready = false;  // as solve_min_time_keep leaves it on this lane
     Result r = Result::Finished;
     if (rest_to_rest_lane(p, profile, r)) return r;
   }
+  if (!states_plainly_valid(s, f) || !limits_plainly_valid(p.limits)) return Result::Working;
+  if (!target_at_rest && !check_target_kinematics(f.velocity, f.acceleration, p.limits, 0).ok()) return Result::Working;
+  if (!start_at_rest && !check_brake_range(s, p.limits, 0).ok()) return Result::Working;
+  if (velocity) return solve_velocity_prevalidated(s, f.velocity, f.acceleration, p.limits, profile, nullptr);
   return solve_min_time_keep(p, profile, nullptr, keep);
 }
 

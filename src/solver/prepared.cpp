@@ -26,7 +26,9 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   q.a_max = L.max_acceleration;
   q.a_min = L.min_acceleration;
   q.j = L.max_jerk;
-  const double pscale = std::fmax(std::fabs(problem.current.position), std::fabs(problem.target.position));
+  // (Not std::fmax, a library call: the positions are validated finite.)
+  const double ps0 = std::fabs(problem.current.position), ps1 = std::fabs(problem.target.position);
+  const double pscale = ps0 > ps1 ? ps0 : ps1;
   out.tol = make_tolerances(q, pscale);
   widen_for_start(out.tol, problem.current.velocity, problem.current.acceleration, q.j);
   if (!compute_brake(problem.current.velocity, problem.current.acceleration, out.lim, out.tol, out.brake)) {
@@ -48,7 +50,10 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
     p.tol.p = tol_p + tolerance::kTravelRelative * std::fabs(p.brake.p);
   };
   after_brake(out);
-  if (out.brake.n == 0) return Result::Finished;
+  if (out.brake.n == 0) {
+    out.inside_range = !beyond_supported_range(out, 0);
+    return Result::Finished;
+  }
   // Outside the limits: also try the brake that ends at the corner (the limit with
   // zero acceleration) and keep whichever gives the shorter whole motion.
   Prepared corner = out;
@@ -56,6 +61,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   if (!compute_brake(problem.current.velocity, problem.current.acceleration, out.lim, out.tol, corner.brake,
                      BrakeKind::Corner) ||
       corner.brake.duration == out.brake.duration || std::fabs(corner.brake.p) > tolerance::kMaxMagnitude) {
+    out.inside_range = !beyond_supported_range(out, 0);
     return Result::Finished;
   }
   after_brake(corner);
@@ -66,6 +72,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   const double ta = na > 0 ? out.brake.duration + a.c[0].duration : inf;
   const double tb = nb > 0 ? corner.brake.duration + b.c[0].duration : inf;
   if (tb < ta) out = corner;
+  out.inside_range = !beyond_supported_range(out, 0);
   return Result::Finished;
 }
 
@@ -107,6 +114,7 @@ bool beyond_supported_range(const Problem1& q, const State& start, double target
 }
 
 bool beyond_supported_range(const Prepared& pr, double duration) noexcept {
+  if (pr.inside_range) return duration > 1e4;  // the only term that depends on the duration
   return beyond_supported_range(pr.q, pr.start, pr.start.position + pr.brake.p + pr.q.D, pr.brake.p,
                                 pr.brake.duration, duration);
 }

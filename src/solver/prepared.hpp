@@ -35,6 +35,11 @@ struct Prepared {
   Problem1 q;      // relative problem from the post-brake state
   Lim lim;
   Tolerances tol;
+  // True once prepare() found the problem itself inside the supported range, so
+  // that beyond_supported_range(*this, T) tests the duration alone: every Finished
+  // answer asks it (step 2 once per duration tried), and the full test costs two
+  // divisions and twenty comparisons. False (the default) means "not known".
+  bool inside_range = false;
 };
 
 static_assert(sizeof(Prepared) <= PreparedAxis::kBytes && alignof(Prepared) <= alignof(double) &&

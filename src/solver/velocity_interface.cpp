@@ -62,6 +62,15 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
 Result check_velocity_beyond_range(const State& start, const VelocityPrepared& vp, Result r,
                                    const Profile& profile) noexcept {
   if (r != Result::Finished) return r;
+  // The range test first, on the problem as check_beyond_range sees it (the target
+  // position is the start's: only the travel counts), without building the
+  // Prepared it needs only beyond the range.
+  Problem1 q = vp.q;
+  q.D = -vp.brake.p;
+  if (!beyond_supported_range(q, start, start.position + vp.brake.p + q.D, vp.brake.p, vp.brake.duration,
+                              profile.duration())) {
+    return r;
+  }
   Prepared pr;
   pr.start = start;
   pr.brake = vp.brake;
