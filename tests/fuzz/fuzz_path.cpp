@@ -17,6 +17,8 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <vector>
 
 #include "fuzz_check.hpp"
 #include "fuzz_input.hpp"
@@ -309,16 +311,57 @@ void run(Bytes& b, const Options& o, int n) {
   for (const TransitionReport<N>& t : path.transitions()) {
     const Vector<N>& P = in.positions[static_cast<std::size_t>(t.via)];
     const double span = t.stopped ? 0.0 : t.t_imp;
-    double closest = kInf, best = t.start_time;
-    for (int k = 0; k <= 2048; ++k) {
-      const double tk = t.start_time + span * k / 2048.0;
-      path.at_time(tk, x);
-      const double d = (x - P).norm();
-      if (d < closest) closest = d, best = tk;
+    // The closest approach of the final path, sampled: 2048 samples over the
+    // transition, then the best 8 local minima of those zoomed into, 64 samples a
+    // level, until the step is a few ulps. Every value is a distance of the path
+    // itself (at_time), so the result can only be too large, never too small.
+    // (This used to refine the single best sample once, to span / 2^21: a
+    // transition of 3.7e5 s whose closest approach, 4.1e-6 from the via point,
+    // lies 0.05 s after its start was sampled every 0.18 s and reported 8.2e-5
+    // against a tolerance of 1.4e-5; and a collinear transition that passes
+    // 2.8e-6 from its via point early and through it later was refined in the
+    // wrong basin. A dense scan of the final path confirmed both approaches.)
+    auto dist = [&](double tk) {
+      path.at_time(std::clamp(tk, t.start_time, t.start_time + span), x);
+      return (x - P).norm();
+    };
+    constexpr int kCoarse = 2048, kFine = 64, kMinima = 8;
+    std::vector<double> coarse(kCoarse + 1);
+    double closest = kInf;
+    for (int k = 0; k <= kCoarse; ++k) {
+      coarse[static_cast<std::size_t>(k)] = dist(t.start_time + span * k / kCoarse);
+      closest = std::fmin(closest, coarse[static_cast<std::size_t>(k)]);
     }
-    for (int k = -1024; k <= 1024; ++k) {
-      path.at_time(std::clamp(best + span / 2048.0 * k / 1024.0, t.start_time, t.start_time + span), x);
-      closest = std::fmin(closest, (x - P).norm());
+    std::vector<int> minima;
+    for (int k = 0; k <= kCoarse; ++k) {
+      const double d = coarse[static_cast<std::size_t>(k)];
+      if ((k == 0 || d <= coarse[static_cast<std::size_t>(k - 1)]) &&
+          (k == kCoarse || d <= coarse[static_cast<std::size_t>(k + 1)])) {
+        minima.push_back(k);
+      }
+    }
+    const auto by_distance = [&](int i, int j) {
+      return coarse[static_cast<std::size_t>(i)] < coarse[static_cast<std::size_t>(j)];
+    };
+    const std::size_t zoomed = std::min<std::size_t>(minima.size(), kMinima);
+    std::partial_sort(minima.begin(), minima.begin() + static_cast<std::ptrdiff_t>(zoomed), minima.end(), by_distance);
+    for (std::size_t q = 0; q < zoomed; ++q) {
+      const double t_end = t.start_time + span;
+      double lo = std::fmax(t.start_time + span * (minima[q] - 1) / kCoarse, t.start_time);
+      double hi = std::fmin(t.start_time + span * (minima[q] + 1) / kCoarse, t_end);
+      for (int level = 0; level < 16; ++level) {
+        double best_d = kInf, best_t = lo;
+        for (int k = 0; k <= kFine; ++k) {
+          const double tk = lo + (hi - lo) * k / kFine;
+          const double d = dist(tk);
+          if (d < best_d) best_d = d, best_t = tk;
+        }
+        closest = std::fmin(closest, best_d);
+        const double h = (hi - lo) / kFine;
+        if (!(h > 8 * std::numeric_limits<double>::epsilon() * (1 + std::fabs(best_t)))) break;
+        lo = std::fmax(best_t - h, t.start_time);
+        hi = std::fmin(best_t + h, t_end);
+      }
     }
     const std::string where = "via point " + std::to_string(t.via) + ": ";
     if (!std::isfinite(t.corner_deviation)) finding(where + "corner deviation " + number(t.corner_deviation), what);

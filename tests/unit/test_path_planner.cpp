@@ -173,5 +173,84 @@ TEST(PathPlannerTest, NowhereToGoIsAnEmptyPathAtRest) {
   EXPECT_EQ(p, in.positions[0]);
 }
 
+// Every section starts where the previous one ends, the path ends at the last point
+// at rest, and every stored state keeps the acceleration limits (tolerances of
+// core/tolerance.hpp, as the fuzz harness checks them).
+void expect_joined_within_limits(const PathInput<1>& in, const PathTrajectory<1>& path) {
+  const double a_max = in.max_acceleration[0], a_min = (*in.min_acceleration)[0];
+  const double a_scale = std::fmax(a_max, -a_min);
+  const double ta = tolerance::scaled(tolerance::kLimit, a_scale);
+  double p_scale = 0;
+  for (const Vector<1>& p : in.positions) p_scale = std::fmax(p_scale, std::fabs(p[0]));
+  const double tp = tolerance::scaled(tolerance::kPosition, p_scale);
+  const double tv = tolerance::scaled(tolerance::kVelocity, in.max_velocity[0]);
+  const double tacc = tolerance::scaled(tolerance::kAcceleration, a_scale);
+  for (int k = 0; k < path.section_count(); ++k) {
+    const Profile& prof = path.section(k).profile(0);
+    for (int q = 0; q <= prof.phase_count(); ++q) {
+      const double a = prof.phase_start_state(q).acceleration;
+      EXPECT_LE(a, a_max + ta) << "section " << k << " state " << q;
+      EXPECT_GE(a, a_min - ta) << "section " << k << " state " << q;
+    }
+    if (k > 0) {
+      const State& e = path.section(k - 1).profile(0).end_state();
+      const State& s = prof.start_state();
+      EXPECT_NEAR(s.position, e.position, tp) << "section " << k;
+      EXPECT_NEAR(s.velocity, e.velocity, tv) << "section " << k;
+      EXPECT_NEAR(s.acceleration, e.acceleration, tacc) << "section " << k;
+    }
+  }
+  const State& end = path.section(path.section_count() - 1).profile(0).end_state();
+  EXPECT_NEAR(end.position, in.positions.back()[0], tp);
+  EXPECT_NEAR(end.velocity, 0, tv);
+  EXPECT_NEAR(end.acceleration, 0, tacc);
+}
+
+TEST(PathPlannerTest, AJerkRampShorterThanAPicosecondStaysInItsPart) {
+  // Fuzzing (fuzz_path crash-7755961…, reduced): moving backwards, the line
+  // accelerates with |min_acceleration| = 1.5e-3 at a jerk of 1e9, so its jerk
+  // ramps last 1.5e-12 s. The parts of the line (accelerate, cruise, decelerate)
+  // were located by start time within 1e-12 (1 + t) s, which put the last ramp of
+  // the first segment's acceleration into the second segment's body: that body
+  // began at a = 1.5e-3 instead of 0 and its deceleration ended 1.5e-3 above the
+  // acceleration limit (and the path off rest).
+  PathInput<1> in;
+  in.max_velocity[0] = 1;
+  in.max_acceleration[0] = 2000;
+  in.max_jerk[0] = 1e9;
+  in.min_velocity = Vector<1>(-1);
+  in.min_acceleration = Vector<1>(-1.5e-3);
+  in.positions = {Vector<1>(0.0), Vector<1>(-0.01), Vector<1>(-0.02)};
+  PathTrajectory<1> path;
+  ASSERT_EQ(plan_path(in, path), Result::Finished);
+  expect_joined_within_limits(in, path);
+}
+
+TEST(PathPlannerTest, ARunOfViaPointsMissedByRoundingEndsInStopsNotAnError) {
+  // Fuzzing (fuzz_path crash-67b7428…, reduced): collinear via points with a corner
+  // tolerance of 0 are missed by roundings of 1e-17 .. 1e-15, and each starts to
+  // fail only once its neighbour has been slowed down or stopped. Four of them
+  // needed more than the 60 rounds of slowing the planner allowed, and the path
+  // was refused with ErrorPathTolerance, although stopping at a via point always
+  // meets a tolerance (docs/errors.md).
+  PathInput<1> in;
+  in.max_velocity[0] = 9.8777798430914849;
+  in.max_acceleration[0] = 0.03210811324000297;
+  in.max_jerk[0] = 0.31765872199586581;
+  in.min_acceleration = Vector<1>(-0.31765872199586581);
+  in.min_velocity = Vector<1>(-9.8777798430914849);
+  in.norm_limits = NormLimits{3.137762921112965, 0.010199422217517882, 0.11399095040094977};
+  in.corner_tolerance = 0;
+  for (int k = 0; k <= 5; ++k) in.positions.push_back(Vector<1>(-0.010090706366004678 - 0.017984648772986429 * k));
+  PathTrajectory<1> path;
+  ASSERT_EQ(plan_path(in, path), Result::Finished);
+  ASSERT_EQ(path.transitions().size(), 4u);
+  for (const TransitionReport<1>& t : path.transitions()) {
+    EXPECT_TRUE(t.stopped || t.corner_deviation == 0.0) << "via " << t.via << ": " << t.corner_deviation;
+  }
+  EXPECT_LE(path.duration(), path.duration_stop_at_via() * (1 + 1e-12));
+  expect_joined_within_limits(in, path);
+}
+
 }  // namespace
 }  // namespace softmotion

@@ -15,6 +15,7 @@
 // resort (and an option per via point).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -165,15 +166,17 @@ void line_part(const LineSegment<N>& seg, int first, int last, const Vector<N>& 
 // The 1-D line profile's phases: accel [0, a_end), cruise [a_end, c_end), decel [c_end, n).
 template <int N>
 void phase_ranges(const LineSegment<N>& seg, int& a_end, int& c_end) noexcept {
-  // Profile::append drops zero durations, so locate the parts by time.
-  const double t1 = seg.t_acc, t2 = seg.t_acc + seg.times.t_v;
-  a_end = c_end = seg.line.phase_count();
-  for (int k = 0; k < seg.line.phase_count(); ++k) {
-    const double s = seg.line.phase_start_time(k);
-    if (a_end == seg.line.phase_count() && s >= t1 - 1e-12 * (1 + t1)) a_end = k;
-    if (c_end == seg.line.phase_count() && s >= t2 - 1e-12 * (1 + t2)) c_end = k;
-  }
-  if (c_end < a_end) c_end = a_end;
+  // solve_rest_to_rest appends the seven phases t_j, t_a, t_j | t_v | t_j, t_a, t_j
+  // of `times` in that order and Profile::append drops those of zero duration, so
+  // the parts are counted from the same durations. (They used to be located by
+  // start time within 1e-12 (1 + t) s, which put a jerk ramp shorter than that —
+  // 1.5e-12 s to an acceleration limit of 1.5e-3 at a jerk of 1e9, fuzzing — into
+  // the wrong part: the body after a transition began with the acceleration's last
+  // ramp and went on to exceed the limit by its height.)
+  const RestToRestTimes& t = seg.times;
+  const int ramps = t.t_j_accel > 0 ? 2 : 0;
+  a_end = std::min(ramps + (t.t_a_accel > 0 ? 1 : 0), seg.line.phase_count());
+  c_end = std::min(a_end + (t.t_v > 0 ? 1 : 0), seg.line.phase_count());
 }
 
 // Closest approach of a trajectory to the point P: sampled, then refined by a
@@ -381,7 +384,19 @@ template <int N>
   auto attempt = [&]() -> Result {
   detail::PathTrajectoryAccess<N>::clear(out);
   detail::PathTrajectoryAccess<N>::set_stop_duration(out, stop_total);
-  for (int iteration = 0; iteration < 60; ++iteration) {
+  // Each failing via point is slowed by 0.7 until its factor is below 1e-3 (20
+  // rounds), then stopped at. A via point can start failing only once a neighbour
+  // has been slowed or stopped (its segments speed up again when the neighbour
+  // becomes a stop), so on a run of via points the rounds add up: four collinear
+  // via points with corner_tolerance 0, each missing its point by a rounding of
+  // 1e-17, took 17 rounds each, and a cap of 60 rounds answered
+  // ErrorPathTolerance (fuzzing) although stopping always meets a tolerance
+  // (docs/errors.md). After kSlowRounds every via point that still fails is
+  // stopped at at once; a stop never fails, so each further round stops at least
+  // one more via point and the loop ends within m more rounds.
+  constexpr int kSlowRounds = 60;
+  for (int iteration = 0;; ++iteration) {
+    const bool last_resort = iteration >= kSlowRounds;
     for (int k = 0; k < m; ++k) {
       const Result r = detail::plan_segment(in, seg_limits_index(k), pts[static_cast<std::size_t>(k)],
                                             pts[static_cast<std::size_t>(k + 1)], speed_of(k),
@@ -454,7 +469,7 @@ template <int N>
       if (!ok) {
         // Too wide a corner (or too fast for the norm limits): slow down around it,
         // or, when that no longer helps, stop at the via point.
-        if (rep.speed_factor < 1e-3) {
+        if (last_resort || rep.speed_factor < 1e-3) {
           stop[static_cast<std::size_t>(k)] = 1;
           via_speed[static_cast<std::size_t>(k)] = 1.0;
           as_stop(rep);
@@ -465,10 +480,6 @@ template <int N>
       }
     }
     if (!redo) break;
-    if (iteration == 59) {
-      if (details) *details = Validation{Result::ErrorPathTolerance, Field::CornerTolerance, -1, in.corner_tolerance, 0};
-      return Result::ErrorPathTolerance;
-    }
   }
 
   // Assemble: for each segment its body (accel if its start is a stop, cruise,
