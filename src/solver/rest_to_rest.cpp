@@ -12,6 +12,7 @@
 // For symmetric limits this is the paper's T_j = min(A/j, sqrt(V/j), cbrt(D/(2j))).
 #include <cmath>
 
+#include "profile_writer.hpp"
 #include "rest_to_rest.hpp"
 #include "softmotion/core/tolerance.hpp"
 #include "softmotion/solver/solver.hpp"
@@ -71,7 +72,18 @@ double peak_velocity(double D, double A1, double iA1, double A2, double iA2, dou
 
 namespace detail {
 
-bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* times) noexcept {
+namespace {
+
+// The closed form's halves and cruise in the direction of travel (s = ±1).
+struct Shape {
+  Half h1, h2;
+  double tv;
+  double s;
+  [[nodiscard]] double duration() const noexcept { return h1.duration + tv + h2.duration; }
+};
+
+// False when the target is behind a forward-only axis.
+bool shape_of(const Problem1& q, Shape& out) noexcept {
   const double s = q.D >= 0 ? 1.0 : -1.0;
   const double D = std::fabs(q.D);
   if (q.D < 0 && q.v_min == 0) return false;  // a forward-only axis cannot go back
@@ -92,6 +104,73 @@ bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* ti
   } else {
     h1 = h2 = Half{0, 0, 0, 0};
   }
+  out.h1 = h1;
+  out.h2 = h2;
+  out.tv = tv;
+  out.s = s;
+  return true;
+}
+
+// The shape's seven phases written into `profile` (from rest at `start`), with
+// the states Profile::append would integrate (bit for bit when the compiler does
+// not contract a·b + c into one rounding), without its phase-by-phase chain: from
+// rest the accelerations at the phase ends are known exactly — a1 = t1·j after
+// the first ramp (0 + x is x), unchanged by the hold (a + t·0 is a), exactly 0
+// after the ramp back (a1 - t1·j, which accumulate_acceleration's snap keeps), the
+// same for the deceleration — so only the velocity and position chains remain,
+// each with the terms integrate() computes less those that are exact zeros (a
+// zero jerk, a zero acceleration). A phase of zero duration (no hold, no cruise)
+// leaves the state as it is, and its slot is overwritten by the next phase.
+// (tests/unit/test_solver.cpp: RestToRestLaneStoresTheStatesAppendIntegrates)
+void write_profile(const State& start, const Shape& sh, double j, Profile& profile) noexcept {
+  const double js = sh.s * j;                   // the first ramp's jerk
+  const double j6 = js / 6.0, jh = 0.5 * js;     // integrate's j/6 and j/2 (negated exactly for -js)
+  const double t1 = sh.h1.t_j, ta = sh.h1.t_a, tv = sh.tv, t2 = sh.h2.t_j, tb = sh.h2.t_a;
+  profile.reset(start);
+  double p = start.position, t = t1;
+  int n = 0;
+  // Ramp up from rest, hold, ramp back to a = 0.
+  const double a1 = t1 * js;
+  double v = t1 * (t1 * jh);
+  p = p + t1 * (t1 * (t1 * j6));
+  n = ProfileWriter::put(profile, n, t1, js, State{p, v, a1}, t);
+  p = p + ta * (v + ta * (0.5 * a1));
+  v = v + ta * a1;
+  t = t + ta;
+  n = ProfileWriter::put(profile, n, ta, 0.0, State{p, v, a1}, t);
+  p = p + t1 * (v + t1 * (0.5 * a1 + t1 * -j6));
+  v = v + t1 * (a1 + t1 * -jh);
+  t = t + t1;
+  n = ProfileWriter::put(profile, n, t1, -js, State{p, v, 0.0}, t);
+  // Cruise.
+  p = p + tv * v;
+  t = t + tv;
+  n = ProfileWriter::put(profile, n, tv, 0.0, State{p, v, 0.0}, t);
+  // Ramp down from a = 0, hold, ramp back to rest.
+  const double a5 = t2 * -js;
+  p = p + t2 * (v + t2 * (t2 * -j6));
+  v = v + t2 * (t2 * -jh);
+  t = t + t2;
+  n = ProfileWriter::put(profile, n, t2, -js, State{p, v, a5}, t);
+  p = p + tb * (v + tb * (0.5 * a5));
+  v = v + tb * a5;
+  t = t + tb;
+  n = ProfileWriter::put(profile, n, tb, 0.0, State{p, v, a5}, t);
+  p = p + t2 * (v + t2 * (0.5 * a5 + t2 * j6));
+  v = v + t2 * (a5 + t2 * jh);
+  t = t + t2;
+  n = ProfileWriter::put(profile, n, t2, js, State{p, v, 0.0}, t);
+  ProfileWriter::set_count(profile, n);
+}
+
+}  // namespace
+
+bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* times) noexcept {
+  Shape sh;
+  if (!shape_of(q, sh)) return false;
+  const Half& h1 = sh.h1;
+  const Half& h2 = sh.h2;
+  const double tv = sh.tv;
   if (times) {
     times->t_j_accel = h1.t_j;
     times->t_a_accel = h1.t_a;
@@ -100,7 +179,7 @@ bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* ti
     times->t_a_decel = h2.t_a;
     times->duration = h1.duration + tv + h2.duration;
   }
-  const double js = s * j;
+  const double js = sh.s * q.j;
   c.n = 0;
   c.family = Family::CruiseMax;
   c.push(h1.t_j, js);
@@ -140,14 +219,13 @@ bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& res
         inside(-q.a_min, 1e-3, 1e6) && inside(q.j, 1e-3, 1e9) && ps <= 1e6 && std::fabs(q.D) <= 1e4)) {
     return false;
   }
-  detail::Candidate c;
-  if (!detail::rest_to_rest_candidate(q, c)) {
+  Shape sh;
+  if (!shape_of(q, sh)) {
     result = Result::ErrorPositionUnreachable;
     return true;
   }
-  if (!(c.duration <= 1e4)) return false;
-  profile.reset(s);
-  profile.append(c.t, c.jerk, c.n);
+  if (!(sh.duration() <= 1e4)) return false;
+  write_profile(s, sh, q.j, profile);
   result = Result::Finished;
   return true;
 }

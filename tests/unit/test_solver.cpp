@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "softmotion/solver/solver.hpp"
 #include "support/random_problems.hpp"
@@ -95,6 +96,55 @@ TEST(SolverTest, RestToRestLaneAgreesWithTheGeneralEnumeration) {
         << testing::describe_problem(p);
     ASSERT_TRUE(ProfileIsValid(lane, p)) << testing::describe_problem(p);
   }
+}
+
+// The rest-to-rest lane writes its phase-end states itself (rest_to_rest.cpp,
+// write_profile) instead of integrating them phase by phase: they must be the
+// states Profile::append integrates from the same phases — bit for bit, unless
+// the build contracts a·b + c into one rounding (then within a few ulps).
+TEST(SolverTest, RestToRestLaneStoresTheStatesAppendIntegrates) {
+  const std::uint64_t seed = testing::test_seed();
+  testing::Rng rng(seed);
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  int all_seven = 0, fewer = 0;
+  for (int k = 0; k < 20000; ++k) {
+    AxisLimits l = testing::random_limits(rng, true, 1e-3, 1e3);
+    l.max_jerk = rng.log_uniform(1e-3, 1e6);
+    if (rng.chance(0.1)) l.min_velocity = 0;  // forward-only
+    const double start = rng.uniform(-1e3, 1e3);
+    const double D = (rng.chance(0.5) ? 1 : -1) * rng.log_uniform(1e-6, 1e4);
+    const AxisProblem p = problem({start, 0, 0}, {start + D, 0, 0}, l);
+    Profile lane;
+    if (solve_min_time(p, lane) != Result::Finished) continue;
+    Profile integrated(p.current);
+    for (int i = 0; i < lane.phase_count(); ++i) {
+      ASSERT_TRUE(integrated.append(lane.phase(i).duration, lane.phase(i).jerk));
+    }
+    all_seven += lane.phase_count() == 7;
+    fewer += lane.phase_count() < 7;
+    ASSERT_EQ(integrated.phase_count(), lane.phase_count()) << testing::describe_problem(p);
+    for (int i = 0; i <= lane.phase_count(); ++i) {
+      const State& a = lane.phase_start_state(i);
+      const State& b = integrated.phase_start_state(i);
+#if defined(__FMA__) || defined(__FP_FAST_FMA)
+      const double ulps = 8 * std::numeric_limits<double>::epsilon();
+      ASSERT_NEAR(a.position, b.position, ulps * (std::fabs(start) + std::fabs(D))) << testing::describe_problem(p);
+      ASSERT_NEAR(a.velocity, b.velocity, ulps * l.max_velocity) << testing::describe_problem(p);
+      ASSERT_NEAR(a.acceleration, b.acceleration, ulps * l.max_acceleration) << testing::describe_problem(p);
+#else
+      ASSERT_EQ(a.position, b.position) << i << " " << testing::describe_problem(p);
+      ASSERT_EQ(a.velocity, b.velocity) << i << " " << testing::describe_problem(p);
+      ASSERT_EQ(a.acceleration, b.acceleration) << i << " " << testing::describe_problem(p);
+#endif
+      ASSERT_EQ(lane.phase_start_time(i), integrated.phase_start_time(i)) << i << " " << testing::describe_problem(p);
+    }
+    ASSERT_TRUE(ProfileIsValid(lane, p)) << testing::describe_problem(p);
+  }
+  // Profiles with every hold and the cruise, and without some of them (whose
+  // slots the lane overwrites), both occur.
+  std::printf("%d profiles of 7 phases, %d of fewer\n", all_seven, fewer);
+  EXPECT_GT(all_seven, 300);
+  EXPECT_GT(fewer, 1000);
 }
 
 TEST(SolverTest, PaperTransitionXAxisAndItsBlockedInterval) {

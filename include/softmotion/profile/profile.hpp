@@ -26,6 +26,10 @@ struct PositionExtrema {
   double max_time = 0.0;      ///< [s]
 };
 
+namespace detail {
+struct ProfileWriter;  // the solver's closed forms, which integrate their phases themselves (not API)
+}  // namespace detail
+
 /// Motion of one axis: a start state followed by up to `kMaxPhases`
 /// constant-jerk phases.
 ///
@@ -194,6 +198,7 @@ class Profile {
   }
 
  private:
+  friend struct detail::ProfileWriter;
   int n_ = 0;
   int n_brake_ = 0;
   double t_[kMaxPhases + 1] = {};  // phase start times, t_[n_] = duration
