@@ -7,9 +7,11 @@
 // closed form it wraps. Here every check that the general path would make runs
 // once, as one pass of comparisons for the common case; whatever that pass does
 // not plainly accept goes back to the general path, which names the field.
+#include "brake.hpp"
 #include "rest_to_rest.hpp"
 #include "softmotion/solver/solver.hpp"
 #include "validate_internal.hpp"
+#include "velocity_step2.hpp"
 
 namespace softmotion::detail {
 
@@ -29,8 +31,17 @@ Result solve_lone_axis(const AxisProblem& p, bool velocity, Profile& profile, Pr
   }
   if (!states_plainly_valid(s, f) || !limits_plainly_valid(p.limits)) return Result::Working;
   if (!target_at_rest && !check_target_kinematics(f.velocity, f.acceleration, p.limits, 0).ok()) return Result::Working;
-  if (!start_at_rest && !check_brake_range(s, p.limits, 0).ok()) return Result::Working;
-  if (velocity) return solve_velocity_prevalidated(s, f.velocity, f.acceleration, p.limits, profile, nullptr);
+  const AxisLimits& L = p.limits;
+  const bool inside = start_at_rest || in_admissible_set(s.velocity, s.acceleration,
+                                                         Lim{L.max_velocity, L.min_velocity, L.max_acceleration,
+                                                             L.min_acceleration, L.max_jerk},
+                                                         Tolerances{});
+  // (check_brake_range accepts every start inside the limits without computing.)
+  if (!inside && !check_brake_range(s, L, 0).ok()) return Result::Working;
+  if (velocity) {
+    return inside ? velocity_from_inside(s, f.velocity, f.acceleration, L, profile)
+                  : solve_velocity_prevalidated(s, f.velocity, f.acceleration, L, profile, nullptr);
+  }
   return solve_min_time_keep(p, profile, nullptr, keep);
 }
 
