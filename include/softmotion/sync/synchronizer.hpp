@@ -203,28 +203,19 @@ template <int N>
   return Validation{};
 }
 
-/// Plan every axis from its current to its target state and synchronise them
-/// (ALGORITHM.md §9): Time — the smallest duration every axis can take (the
-/// paper's T_imp, blocked intervals respected), then a profile of exactly that
-/// duration per axis; Phase — one straight-line motion when the data are
-/// collinear; TimeIfNecessary — only axes with a nonzero target velocity or
-/// acceleration share a duration; None — every axis time-optimal.
-///
-/// Returns `Finished`, an input error, `ErrorPositionUnreachable` (forward-only
-/// axis), `ErrorNoCommonDuration` (forward-only axes whose bounded duration sets
-/// do not meet, or a common duration beyond tolerance::kMaxDuration that some axis
-/// would have to be stretched to) or, with None, `ErrorDurationInfeasible` (an axis
-/// that cannot last minimum_duration). `details`, when given, receives the code with the offending
-/// field and axis. `noexcept`; no allocation for a fixed N (a Dynamic trajectory is
-/// resized, allocating, when its axis count differs from the input's).
+namespace detail {
+/// calculate() past the lone-axis lane: every input. Kept out of line so that
+/// the lane's callers do not pay this function's register saves.
 template <int N>
-[[nodiscard]] Result calculate(const Input<N>& in, Trajectory<N>& traj, Validation* details = nullptr) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* details) noexcept {
   using Access = detail::TrajectoryAccess<N>;
   auto fail = [&](Result r, Field f, int axis, double value) {
     if (details) *details = Validation{r, f, axis, value, 0.0};
     return r;
   };
-  if (in.axes() == 1 && detail::lone_axis_lane(in, traj)) return Result::Finished;
   const Validation v = validate(in);
   if (!v.ok()) {
     if (details) *details = v;
@@ -531,6 +522,27 @@ template <int N>
     if (bumps > 4) break;
   }
   return no_solution(Field::Duration, -1, T);
+}
+}  // namespace detail
+
+/// Plan every axis from its current to its target state and synchronise them
+/// (ALGORITHM.md §9): Time — the smallest duration every axis can take (the
+/// paper's T_imp, blocked intervals respected), then a profile of exactly that
+/// duration per axis; Phase — one straight-line motion when the data are
+/// collinear; TimeIfNecessary — only axes with a nonzero target velocity or
+/// acceleration share a duration; None — every axis time-optimal.
+///
+/// Returns `Finished`, an input error, `ErrorPositionUnreachable` (forward-only
+/// axis), `ErrorNoCommonDuration` (forward-only axes whose bounded duration sets
+/// do not meet, or a common duration beyond tolerance::kMaxDuration that some axis
+/// would have to be stretched to) or, with None, `ErrorDurationInfeasible` (an axis
+/// that cannot last minimum_duration). `details`, when given, receives the code with the offending
+/// field and axis. `noexcept`; no allocation for a fixed N (a Dynamic trajectory is
+/// resized, allocating, when its axis count differs from the input's).
+template <int N>
+[[nodiscard]] Result calculate(const Input<N>& in, Trajectory<N>& traj, Validation* details = nullptr) noexcept {
+  if (in.axes() == 1 && detail::lone_axis_lane(in, traj)) return Result::Finished;
+  return detail::calculate_general(in, traj, details);
 }
 
 }  // namespace softmotion
