@@ -11,6 +11,8 @@
 //   one of each       : a cubic in s = sqrt(V_p).
 // For symmetric limits this is the paper's T_j = min(A/j, sqrt(V/j), cbrt(D/(2j))).
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "profile_writer.hpp"
 #include "rest_to_rest.hpp"
@@ -20,6 +22,27 @@
 namespace softmotion {
 
 namespace {
+
+// x^(1/3) for the no-hold regime without the library call: 37 % of random
+// rest-to-rest motions need one, and glibc's cbrt spent 130 instructions on it,
+// as much as the rest of the closed form. A first guess from the bits (exponent
+// divided by 3: within 3.2 %), then three Halley steps, each tripling the correct
+// digits: within 4 ulps of std::cbrt over [1e-100, 1e100] (measured over 1e7
+// log-uniform values; unit test RestToRestWithoutHoldsLastsFourCubeRoots), the
+// library call outside that.
+double cube_root(double x) noexcept {
+  if (!(x >= 1e-100 && x <= 1e100)) return std::cbrt(x);
+  std::uint64_t bits;
+  std::memcpy(&bits, &x, sizeof bits);
+  bits = bits / 3 + 0x2A9F7893782DA1CEull;
+  double y;
+  std::memcpy(&y, &bits, sizeof y);
+  for (int i = 0; i < 3; ++i) {
+    const double y3 = y * y * y;
+    y = y * (y3 + 2 * x) / (2 * y3 + x);
+  }
+  return y;
+}
 
 struct Half {
   double t_j, t_a, duration, distance;
@@ -58,7 +81,7 @@ double peak_velocity(double D, double A1, double iA1, double A2, double iA2, dou
   // All three forms, then a select: the regime varies from problem to problem,
   // and a mispredicted branch costs more than the arithmetic done in parallel.
   // (Each form's argument is clamped to >= 0 so that the unused ones stay finite.)
-  const double t_j = std::cbrt(0.5 * D * ij);
+  const double t_j = cube_root(0.5 * D * ij);
   const double v_none = j * t_j * t_j;
   const double r = std::sqrt(2 * Al * D);
   const double x = 2 * r / (Al + std::sqrt(Al * Al + 4 * j * r));

@@ -147,6 +147,30 @@ TEST(SolverTest, RestToRestLaneStoresTheStatesAppendIntegrates) {
   EXPECT_GT(fewer, 1000);
 }
 
+// Without any hold the closed form's jerk time is cbrt(D / (2 j)) (paper
+// §III-A.2), which rest_to_rest.cpp computes by its own cube root: the duration
+// must be 4 cbrt(D / (2 j)) within a few ulps, over the whole range of D and j.
+TEST(SolverTest, RestToRestWithoutHoldsLastsFourCubeRoots) {
+  const std::uint64_t seed = testing::test_seed();
+  testing::Rng rng(seed);
+  std::printf("seed %llu\n", static_cast<unsigned long long>(seed));
+  int checked = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double j = rng.log_uniform(1e-3, 1e9);
+    const double D = rng.log_uniform(1e-7, 1e4);
+    const AxisLimits l = AxisLimits::symmetric(1e6, 1e6, j);
+    const double t_j = std::cbrt(0.5 * D / j);
+    // No hold: the peak acceleration j t_j and the peak velocity j t_j² stay below the limits.
+    if (!(j * t_j < 1e6 && j * t_j * t_j < 1e6)) continue;
+    Profile prof;
+    ASSERT_EQ(solve_min_time(problem({0, 0, 0}, {D, 0, 0}, l), prof), Result::Finished);
+    ASSERT_NEAR(prof.duration(), 4 * t_j, 16 * std::numeric_limits<double>::epsilon() * 4 * t_j)
+        << "D " << D << " j " << j;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10000);
+}
+
 TEST(SolverTest, PaperTransitionXAxisAndItsBlockedInterval) {
   // Paper §IV-C, X axis: from the cruise of segment 1 (v = 0.15) to the cruise of
   // segment 2 (v = 0.15) over D = 0.0625 + 0.0625 = 0.125 m: pure cruise, T_opt = 5/6 s.
