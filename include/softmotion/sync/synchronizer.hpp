@@ -17,7 +17,7 @@ namespace detail {
 
 /// The one-axis problem of `axis` (a velocity-controlled axis keeps its position free).
 template <int N>
-AxisProblem axis_problem(const Input<N>& in, int i) noexcept {
+inline AxisProblem axis_problem(const Input<N>& in, int i) noexcept {
   AxisProblem p;
   p.current = State{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]};
   p.target = State{in.target_position[i], in.target_velocity[i], in.target_acceleration[i]};
