@@ -33,8 +33,11 @@ Validation check_target_kinematics(double vf, double af, const AxisLimits& l, in
   // target it would have to exceed a limit by more to reach is refused here rather
   // than answered with a failure (the long sweeps: a forward-only axis arriving at
   // v = 0 with a = 1.6e-6, which needs a 1.1e-12 dip below v_min = 0).
-  const double tv = tolerance::scaled(tolerance::kLimitSolver, std::fmax(l.max_velocity, -l.min_velocity));
-  const double ta = tolerance::scaled(tolerance::kLimitSolver, std::fmax(l.max_acceleration, -l.min_acceleration));
+  // (Not std::fmax, a library call: every caller has validated the limits finite.)
+  const double vs = l.max_velocity > -l.min_velocity ? l.max_velocity : -l.min_velocity;
+  const double as = l.max_acceleration > -l.min_acceleration ? l.max_acceleration : -l.min_acceleration;
+  const double tv = tolerance::scaled(tolerance::kLimitSolver, vs);
+  const double ta = tolerance::scaled(tolerance::kLimitSolver, as);
   if (vf > l.max_velocity + tv) return Validation{Result::ErrorTargetOutsideLimits, Field::TargetVelocity, axis, vf, l.max_velocity};
   if (vf < l.min_velocity - tv) return Validation{Result::ErrorTargetOutsideLimits, Field::TargetVelocity, axis, vf, l.min_velocity};
   if (af > l.max_acceleration + ta) {
