@@ -56,6 +56,17 @@ using Quat = Eigen::Quaterniond;
 
 // ---------------------------------------------------------------------------------
 // Decoding
+//
+// Every read of `b` is its own statement (or an initialiser of its own declaration),
+// never two in one expression: the order in which function arguments and the
+// operands of `*` are evaluated is unspecified in C++17, and clang evaluates them
+// left to right where g++ evaluates constructor and call arguments right to left.
+// `Vec3 v(2 * b.unit() - 1, 2 * b.unit() - 1, 2 * b.unit() - 1)` was read as
+// (x, y, z) by the clang harness and as (z, y, x) by the g++ replay, so the same
+// finding file was two different problems (15 of the 20 open fuzz_pose inputs
+// decoded differently; the six pose paths that "passed with g++ but failed with
+// clang" were other paths). The order kept is clang's: the one the findings were
+// recorded with.
 
 Vec3 unit_vector(Bytes& b) {
   switch (b.below(8)) {
@@ -64,12 +75,17 @@ Vec3 unit_vector(Bytes& b) {
     case 2: return Vec3::UnitZ();
     case 3: return Vec3(1, 1, 1).normalized();
     case 4: {  // one component exactly zero
-      Vec3 v(0, 2 * b.unit() - 1, 2 * b.unit() - 1);
+      const double y = 2 * b.unit() - 1;
+      const double z = 2 * b.unit() - 1;
+      Vec3 v(0, y, z);
       if (!(v.norm() > 1e-3)) return Vec3::UnitY();
       return v.normalized();
     }
     default: {
-      Vec3 v(2 * b.unit() - 1, 2 * b.unit() - 1, 2 * b.unit() - 1);
+      const double x = 2 * b.unit() - 1;
+      const double y = 2 * b.unit() - 1;
+      const double z = 2 * b.unit() - 1;
+      Vec3 v(x, y, z);
       if (!(v.norm() > 1e-3)) return Vec3::UnitZ();
       return v.normalized();
     }
@@ -87,7 +103,10 @@ Quat orientation(Bytes& b) {
       const Vec3 k = unit_vector(b);
       return Quat(0, k.x(), k.y(), k.z());
     }
-    case 2: return axis_angle(kPi * (2 * b.unit() - 1), unit_vector(b));
+    case 2: {
+      const double angle = kPi * (2 * b.unit() - 1);
+      return axis_angle(angle, unit_vector(b));
+    }
     default: {
       constexpr double kTwoPi = 6.283185307179586476925;
       const double u1 = b.unit(), u2 = kTwoPi * b.unit(), u3 = kTwoPi * b.unit();
@@ -239,8 +258,16 @@ void corrupt(Bytes& b, PoseInput& in) {
   switch (which) {
     case 0: in.current_pose.position[i] = x(1); break;
     case 1: in.target_pose.position[i] = x(1); break;
-    case 2: in.current_pose.orientation.coeffs()[b.below(4)] = x(1); break;
-    case 3: in.target_pose.orientation.coeffs()[b.below(4)] = x(1); break;
+    case 2: {
+      const double value = x(1);  // C++17 order of `a[b.below(4)] = x(1)`: the value first
+      in.current_pose.orientation.coeffs()[b.below(4)] = value;
+      break;
+    }
+    case 3: {
+      const double value = x(1);
+      in.target_pose.orientation.coeffs()[b.below(4)] = value;
+      break;
+    }
     case 4: in.current_twist.linear[i] = x(1); break;
     case 5: in.current_twist.angular[i] = x(1); break;
     case 6: in.current_twist_rate.linear[i] = x(1); break;
@@ -712,7 +739,10 @@ void run_online(Bytes& b, const Options& o) {
       switch (b.below(4)) {
         case 0: in.target_pose.orientation = in.target_pose.orientation * relative_rotation(b); break;
         case 1:
-          in.target_pose.position += vector_near(b, Options{}, 1.0, false) * unit_scale(b);
+        {
+          const Vec3 step = vector_near(b, Options{}, 1.0, false);
+          in.target_pose.position += step * unit_scale(b);
+        }
           break;
         case 2:
           if (sub != 0 || in.control_interface == ControlInterface::Velocity) {
@@ -831,7 +861,11 @@ void run_path(Bytes& b, const Options& o) {
     if (k > 0) {
       switch (b.below(4)) {
         case 0: break;  // a repeated pose
-        default: p.position += s * decade(b, -3, 0) * unit_vector(b); break;
+        default: {
+          const double length = s * decade(b, -3, 0);
+          p.position += length * unit_vector(b);
+          break;
+        }
       }
       p.orientation = p.orientation * relative_rotation(b);
       if (b.below(6) == 1) p.orientation.coeffs() *= -1;
@@ -846,8 +880,18 @@ void run_path(Bytes& b, const Options& o) {
   if (n > 2 && b.below(3) == 0) in.stop_at.push_back(1 + b.below(n - 2));
   if (o.exotic) {
     switch (b.below(6)) {
-      case 0: in.poses[static_cast<std::size_t>(b.below(n))].position[b.below(3)] = exotic_value(b, 1); break;
-      case 1: in.poses[static_cast<std::size_t>(b.below(n))].orientation.coeffs()[b.below(4)] = exotic_value(b, 1); break;
+      case 0: {
+        const double value = exotic_value(b, 1);  // the value, then the pose, then the component
+        const auto k = static_cast<std::size_t>(b.below(n));
+        in.poses[k].position[b.below(3)] = value;
+        break;
+      }
+      case 1: {
+        const double value = exotic_value(b, 1);
+        const auto k = static_cast<std::size_t>(b.below(n));
+        in.poses[k].orientation.coeffs()[b.below(4)] = value;
+        break;
+      }
       case 2: in.corner_tolerance = exotic_value(b, 1); break;
       case 3: in.stop_at.push_back(b.flag() ? 0 : n - 1); break;
       case 4: in.limits.max_angular_jerk = exotic_value(b, 1); break;

@@ -456,5 +456,38 @@ TEST(PosePlannerRegression, BoundsCoverPiecesShorterThanTheTimeResolution) {
   EXPECT_GT(m.angular_jerk, 1.5e5);  // the combination is sampled (the bound must cover it)
 }
 
+TEST(PosePlannerRegression, AngularTargetsThatCannotBeReachedOrHeldAreRefused) {
+  // fuzz_pose: a target twist rate of 20 rad/s² at an angular jerk limit of 0.19 rad/s³
+  // was planned (uncertified, 2466 s, chart coordinates travelling 1e7 rad) although
+  // arriving at it needs |ω| >= 20²/(2 × 0.19) = 1052 rad/s on the way, against a limit
+  // of 0.32; its end twist rate then missed the target by 3.2e-8 of rounding. As for a
+  // linear axis (ALGORITHM.md §5), such a target is refused, naming the field.
+  PoseInput in;
+  in.current_twist.angular << 1e-9, 0, 0;  // not rest to rest: the rotation-vector formulation
+  in.target_pose.position << 0, 0, 1;
+  in.target_pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(1.0, Eigen::Vector3d::UnitY()));
+  in.target_twist_rate.angular << 20, 0, 0;
+  in.limits = PoseLimits::paper();
+  in.limits.max_angular_velocity = 0.31765872199586581;
+  in.limits.max_angular_acceleration = 20;
+  in.limits.max_angular_jerk = 0.18998681567761516;
+  PoseTrajectory t;
+  Validation d;
+  EXPECT_EQ(plan_pose(in, t, &d), Result::ErrorTargetUnreachable);
+  EXPECT_EQ(d.field, Field::TargetTwistRateAngular);
+  // Arriving along ω_f is possible when ω_f · α̂_f makes up the ramp; holding it is not
+  // (after the end ω·α̂_f rises by the same 1052 rad/s).
+  in.target_twist.angular << 0.3, 0, 0;
+  in.limits.max_angular_jerk = 1000;  // ramp 0.2 rad/s: reachable (0.2 - 0.3 < 0.32), held 0.5 > 0.32
+  EXPECT_EQ(plan_pose(in, t, &d), Result::ErrorTargetUnholdable);
+  EXPECT_EQ(d.field, Field::TargetTwistRateAngular);
+  // Within both: planned, and it ends at the target twist rate.
+  in.target_twist.angular << 0.01, 0, 0;
+  in.limits.max_angular_jerk = 1e4;  // ramp 0.02 rad/s
+  ASSERT_EQ(plan_pose(in, t), Result::Finished) << describe_pose_input(in);
+  const PoseState e = t.at_time(t.duration());
+  EXPECT_LT((e.twist_rate.angular - in.target_twist_rate.angular).norm(), 1e-8) << describe_pose_input(in);
+}
+
 }  // namespace
 }  // namespace softmotion::testing

@@ -133,6 +133,27 @@ inline Eigen::Quaterniond unit(const Eigen::Quaterniond& q) noexcept { return q.
     return Validation{Result::ErrorTargetOutsideLimits, Field::TargetTwistRateAngular, -1, a,
                       l.max_angular_acceleration};
   }
+  // Reachable and holdable, as validate(AxisProblem) requires of a 1-D target
+  // (ALGORITHM.md §5; src/solver/validate.cpp, check_target_kinematics), along the
+  // direction û of α_f: |d(α·û)/dt| <= |dα/dt| <= J, so α·û was still >= |α_f| - Jτ a
+  // time τ before the end, and ω·û then lay |α_f|²/(2J) below ω_f·û (the integral over
+  // τ in [0, |α_f|/J]); after the end it rises by as much before α can return to zero.
+  // |ω| >= |ω·û| would cross max_angular_velocity either way. Such targets were planned
+  // (fuzz_pose: α_f = 20 rad/s² at a jerk of 0.19 rad/s³ needs 1052 rad/s against
+  // 0.32): only with per-coordinate velocity limits thousands of times the budget,
+  // uncertified, over motions of 4000 s whose chart coordinates travel 1e7 rad, and
+  // whose end twist rate then missed the target by the rounding of that travel.
+  if (a > 0) {
+    const double ramp = a * a / (2 * l.max_angular_jerk);
+    const double along = in.target_twist.angular.dot(in.target_twist_rate.angular) / a;
+    const double tw = tolerance::scaled(tolerance::kLimitSolver, l.max_angular_velocity);
+    if (ramp - along > l.max_angular_velocity + tw) {
+      return Validation{Result::ErrorTargetUnreachable, Field::TargetTwistRateAngular, -1, a, l.max_angular_velocity};
+    }
+    if (ramp + along > l.max_angular_velocity + tw) {
+      return Validation{Result::ErrorTargetUnholdable, Field::TargetTwistRateAngular, -1, a, l.max_angular_velocity};
+    }
+  }
   if (norm) {
     const double v = in.target_twist.linear.norm(), la = in.target_twist_rate.linear.norm();
     if (v > l.linear_norm_limits->max_velocity) {
