@@ -252,6 +252,28 @@ TEST(SynchronizerTest, OneAxisLaneAnswersExactlyAsTheGeneralPath) {
   EXPECT_EQ(v.field, Field::MinimumDuration);
 }
 
+// A straight line moves every axis with u_i times the line's jerk: an axis with a
+// tiny share (u_1 = 5.8e-13 here) still bounds the line, or a line jerk of 1e12
+// gives it 0.58 against its limit of 0.35 (fuzz_pose, rotation coordinates of a
+// 1 km segment; beyond the supported range, where the answer must still be valid).
+TEST(SynchronizerTest, PhaseLineRespectsTheLimitsOfAnAxisWithATinyShare) {
+  Input<2> in;
+  in.synchronization = Synchronization::Phase;
+  in.target_position << 1000.0, 5.8e-10;
+  in.max_velocity << 1e3, 0.35;
+  in.max_acceleration << 1e4, 0.35;
+  in.max_jerk << 1e12, 0.35;
+  Trajectory<2> t;
+  ASSERT_EQ(calculate(in, t), Result::Finished);
+  EXPECT_EQ(t.synchronization(), Synchronization::Phase);
+  for (int i = 0; i < 2; ++i) {
+    const Profile& p = t.profile(i);
+    for (int k = 0; k < p.phase_count(); ++k) {
+      EXPECT_LE(std::fabs(p.phase(k).jerk), in.max_jerk[i] * (1 + 1e-9)) << "axis " << i << " phase " << k;
+    }
+  }
+}
+
 TEST(SynchronizerTest, PhaseFallsBackToTimeOnNonCollinearDataAndSaysSo) {
   Input<3> in = paper_axes();
   in.synchronization = Synchronization::Phase;

@@ -77,8 +77,12 @@ bool make_line(const Input<N>& in, LineProblem<N>& out) noexcept {
   l.max_velocity = l.max_acceleration = l.max_jerk = inf;
   l.min_velocity = l.min_acceleration = -inf;
   for (int i = 0; i < in.axes(); ++i) {
+    // Every axis that moves at all bounds the line, however small its share: the
+    // axis moves with u_i times the line's jerk, and u_i = 5.8e-13 against a line
+    // jerk of 1e12 is 0.58 for an axis limited to 0.35 (fuzz_pose: rotation
+    // coordinates of a 1 km segment). A tiny u_i only gives a loose bound.
     const double ui = out.u[i];
-    if (std::fabs(ui) <= kCollinearTolerance) continue;
+    if (ui == 0) continue;
     const double vmax = in.max_velocity[i], amax = in.max_acceleration[i];
     const double vmin = in.min_velocity ? (*in.min_velocity)[i] : -vmax;
     const double amin = in.min_acceleration ? (*in.min_acceleration)[i] : -amax;

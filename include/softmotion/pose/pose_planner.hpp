@@ -52,7 +52,7 @@ inline AxisLimits line_limits(const PoseLimits& l, const Eigen::Vector3d& u) noe
   double v = inf, a = inf, j = inf;
   for (int i = 0; i < 3; ++i) {
     const double ui = std::fabs(u[i]);
-    if (ui <= kCollinearTolerance) continue;
+    if (ui == 0) continue;  // (every moving axis bounds the line: make_line)
     v = std::fmin(v, l.max_linear_velocity[i] / ui);
     a = std::fmin(a, l.max_linear_acceleration[i] / ui);
     j = std::fmin(j, l.max_linear_jerk[i] / ui);
