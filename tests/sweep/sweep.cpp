@@ -5,7 +5,9 @@
 // One axis (default): N random problems of a family through solve_min_time, every
 // answer checked by the independent checker (limits between samples, end state,
 // at_time); with --durations the duration set is also checked against
-// solve_for_duration at a random duration.
+// solve_for_duration at a random duration; with --lane each problem also goes
+// through calculate<1>, position and velocity interface, whose lone-axis lane must
+// answer exactly as solve_min_time and solve_velocity do.
 // K axes (--axes 2..7): N random inputs through calculate<K>, the synchronisation
 // mode drawn per case (time, time-if-necessary, none, phase on general data,
 // discrete time), every answer checked by tests/support/sync_check.hpp.
@@ -69,11 +71,12 @@ double best_time(F&& f, int repeats = 200) {
 
 struct Counts {
   long long cases = 0, ok = 0, unreachable = 0, no_common = 0, blocked = 0, failures = 0, duration_checks = 0,
-            duration_failures = 0;
+            duration_failures = 0, lane_checks = 0, lane_failures = 0;
   double worst_us = 0, total_us = 0, max_duration = 0;
   void add(const Counts& x) {
     cases += x.cases, ok += x.ok, unreachable += x.unreachable, no_common += x.no_common, blocked += x.blocked;
     failures += x.failures, duration_checks += x.duration_checks, duration_failures += x.duration_failures;
+    lane_checks += x.lane_checks, lane_failures += x.lane_failures;
     total_us += x.total_us, worst_us = std::fmax(worst_us, x.worst_us), max_duration = std::fmax(max_duration, x.max_duration);
   }
 };
@@ -82,7 +85,46 @@ std::mutex print_mutex;
 
 // ---------------------------------------------------------------- one axis
 
-void run_axis_chunk(ProblemFamily family, std::uint64_t seed, long long n, bool durations, Counts& c,
+/// "" when calculate<1> answers `p` exactly as the one-axis solver does, through
+/// both interfaces (the lone-axis lane of synchronizer.hpp, or the general path
+/// for what the lane hands back); else what differs.
+std::string lane_disagreement(const AxisProblem& p) {
+  Input<1> in;
+  in.current_position[0] = p.current.position;
+  in.current_velocity[0] = p.current.velocity;
+  in.current_acceleration[0] = p.current.acceleration;
+  in.target_position[0] = p.target.position;
+  in.target_velocity[0] = p.target.velocity;
+  in.target_acceleration[0] = p.target.acceleration;
+  in.max_velocity[0] = p.limits.max_velocity;
+  in.max_acceleration[0] = p.limits.max_acceleration;
+  in.max_jerk[0] = p.limits.max_jerk;
+  in.min_velocity = Vector<1>::Constant(p.limits.min_velocity);
+  in.min_acceleration = Vector<1>::Constant(p.limits.min_acceleration);
+  for (ControlInterface ci : {ControlInterface::Position, ControlInterface::Velocity}) {
+    in.control_interface = ci;
+    Trajectory<1> t;
+    Profile ref;
+    const Result r = calculate(in, t);
+    const Result r_ref = ci == ControlInterface::Position
+                             ? solve_min_time(p, ref)
+                             : solve_velocity(p.current, p.target.velocity, p.target.acceleration, p.limits, ref);
+    const char* name = ci == ControlInterface::Position ? "position" : "velocity";
+    if (r != r_ref) return std::string(name) + ": calculate " + to_string(r) + ", solver " + to_string(r_ref);
+    if (r != Result::Finished) continue;
+    const Profile& a = t.profile(0);
+    bool same = a.phase_count() == ref.phase_count() && t.duration() == ref.duration();
+    for (int k = 0; same && k < a.phase_count(); ++k) {
+      same = a.phase(k).duration == ref.phase(k).duration && a.phase(k).jerk == ref.phase(k).jerk;
+    }
+    same = same && a.end_state().position == ref.end_state().position &&
+           a.end_state().velocity == ref.end_state().velocity && a.end_state().acceleration == ref.end_state().acceleration;
+    if (!same) return std::string(name) + ": calculate's profile differs from the solver's";
+  }
+  return "";
+}
+
+void run_axis_chunk(ProblemFamily family, std::uint64_t seed, long long n, bool durations, bool lane, Counts& c,
                     Slowest<AxisProblem>& slow) {
   Rng rng(seed);
   for (long long i = 0; i < n; ++i) {
@@ -96,6 +138,16 @@ void run_axis_chunk(ProblemFamily family, std::uint64_t seed, long long n, bool 
     c.worst_us = std::fmax(c.worst_us, us);
     slow.offer(us, p);
     ++c.cases;
+    if (lane) {
+      ++c.lane_checks;
+      const std::string bad = lane_disagreement(p);
+      if (!bad.empty()) {
+        ++c.lane_failures;
+        std::lock_guard<std::mutex> lock(print_mutex);
+        std::printf("FAIL-LANE %s seed %llu case %lld: %s\n  %s\n", family_name(family),
+                    static_cast<unsigned long long>(seed), i, bad.c_str(), csv_row(p).c_str());
+      }
+    }
     if (r == Result::ErrorPositionUnreachable && p.limits.min_velocity == 0) {
       ++c.unreachable;
       continue;
@@ -198,15 +250,16 @@ void print_counts(const std::string& label, std::uint64_t seed, int threads, con
   std::printf(
       "{%s,\"seed\":%llu,\"threads\":%d,\"cases\":%lld,\"ok\":%lld,\"unreachable_forward_only\":%lld,"
       "\"no_common_duration\":%lld,\"past_blocked_interval\":%lld,\"failures\":%lld,\"duration_checks\":%lld,"
-      "\"duration_failures\":%lld,\"mean_us\":%.3f,\"worst_measured_us\":%.3f,\"worst_reproducible_us\":%s,"
+      "\"duration_failures\":%lld,\"lane_checks\":%lld,\"lane_failures\":%lld,\"mean_us\":%.3f,\"worst_measured_us\":%.3f,\"worst_reproducible_us\":%s,"
       "\"longest_motion_s\":%.6g,\"wall_s\":%.1f}\n",
       label.c_str(), static_cast<unsigned long long>(seed), threads, c.cases, c.ok, c.unreachable, c.no_common, c.blocked,
-      c.failures, c.duration_checks, c.duration_failures, c.total_us / static_cast<double>(c.cases ? c.cases : 1),
+      c.failures, c.duration_checks, c.duration_failures, c.lane_checks, c.lane_failures, c.total_us / static_cast<double>(c.cases ? c.cases : 1),
       c.worst_us, repro, c.max_duration, wall);
   std::fflush(stdout);
 }
 
-int sweep_one_axis(const std::string& family, long long cases, std::uint64_t seed, int threads, bool durations) {
+int sweep_one_axis(const std::string& family, long long cases, std::uint64_t seed, int threads, bool durations,
+                   bool lane) {
   const ProblemFamily all[] = {ProblemFamily::RestToRest, ProblemFamily::General,   ProblemFamily::Asymmetric,
                                ProblemFamily::BrakeStart, ProblemFamily::Edge,      ProblemFamily::WideLimits,
                                ProblemFamily::LongDuration};
@@ -222,7 +275,7 @@ int sweep_one_axis(const std::string& family, long long cases, std::uint64_t see
       const long long n = cases / threads + (t < cases % threads ? 1 : 0);
       // Distinct, reproducible streams per family and thread.
       const std::uint64_t s = seed * 1000003ULL + static_cast<std::uint64_t>(f) * 7919ULL + static_cast<std::uint64_t>(t);
-      pool.emplace_back(run_axis_chunk, f, s, n, durations, std::ref(counts[static_cast<std::size_t>(t)]),
+      pool.emplace_back(run_axis_chunk, f, s, n, durations, lane, std::ref(counts[static_cast<std::size_t>(t)]),
                         std::ref(slow[static_cast<std::size_t>(t)]));
     }
     for (auto& th : pool) th.join();
@@ -234,7 +287,7 @@ int sweep_one_axis(const std::string& family, long long cases, std::uint64_t see
       for (const auto& [us, p] : slow[t].items) worst_repro = std::fmax(worst_repro, retime_axis(p, durations));
     }
     print_counts("\"family\":\"" + std::string(family_name(f)) + "\"", seed, threads, c, worst_repro, wall);
-    failed = failed || c.failures > 0 || c.duration_failures > 0;
+    failed = failed || c.failures > 0 || c.duration_failures > 0 || c.lane_failures > 0;
   }
   if (!any) std::fprintf(stderr, "unknown family '%s'\n", family.c_str());
   return failed || !any ? 1 : 0;
@@ -340,7 +393,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = test_seed();
   int threads = static_cast<int>(std::thread::hardware_concurrency());
   int axes = 1;
-  bool durations = false;
+  bool durations = false, lane = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> const char* { return i + 1 < argc ? argv[++i] : ""; };
@@ -350,16 +403,17 @@ int main(int argc, char** argv) {
     else if (a == "--threads") threads = std::atoi(next());
     else if (a == "--axes") axes = std::atoi(next());
     else if (a == "--durations") durations = true;
+    else if (a == "--lane") lane = true;
     else {
       std::fprintf(stderr,
-                   "usage: %s [--family NAME|all] [--axes K] [--cases N] [--seed S] [--threads T] [--durations]\n",
+                   "usage: %s [--family NAME|all] [--axes K] [--cases N] [--seed S] [--threads T] [--durations] [--lane]\n",
                    argv[0]);
       return 2;
     }
   }
   if (threads < 1) threads = 1;
   switch (axes) {
-    case 1: return sweep_one_axis(family, cases, seed, threads, durations);
+    case 1: return sweep_one_axis(family, cases, seed, threads, durations, lane);
     case 3: return sweep_axes<3>(3, cases, seed, threads);
     case 7: return sweep_axes<7>(7, cases, seed, threads);
     default:
