@@ -34,6 +34,17 @@ namespace softmotion::fuzz {
   std::abort();
 }
 
+/// With SOFTMOTION_FUZZ_DUMP set in the environment, print the problem a harness
+/// decoded from its bytes (at %.17g, before it is checked) to stderr. The libFuzzer
+/// harness and the replay built with the default compiler must print the same for
+/// the same file (fuzz_input.hpp says why they once did not).
+inline void decoded(const std::string& problem) {
+  static const bool on = std::getenv("SOFTMOTION_FUZZ_DUMP") != nullptr;
+  if (!on) return;
+  std::fprintf(stderr, "==== decoded ====\n%s\n", problem.c_str());
+  std::fflush(stderr);
+}
+
 inline std::string number(double x) {
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.17g", x);

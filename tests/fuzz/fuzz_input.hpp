@@ -10,6 +10,17 @@
 //
 // Reading past the end yields zeros: a short input is still a complete problem,
 // and zero selectors pick the most ordinary choice, so the corpus starts simple.
+//
+// Every read of the bytes is its own statement (or the initialiser of its own
+// declaration), never one of two reads in one expression, here and in every harness:
+// C++17 leaves unspecified the order in which function and constructor arguments and
+// the operands of `*`, `+`, `-` are evaluated. clang evaluates them left to right,
+// g++ evaluates call arguments right to left, so `decade(b, …) * random_sign(b)` or
+// `Vec3(b.unit(), b.unit(), b.unit())` could decode one file into two problems: the
+// clang-built libFuzzer harness found one, the g++-built replay of
+// tests/fuzz/regression/ tested another. The order kept is clang's (left to right),
+// the one the corpus and the findings were recorded with. (Braced initialisers, `&&`,
+// `?:`, and an assignment's right operand before its left are sequenced by C++17.)
 #pragma once
 
 #include <cmath>
@@ -75,6 +86,9 @@ inline double jitter(Bytes& b, double x) noexcept {
   const int k = b.below(9) - 4;
   return ulps(x, k);
 }
+
+/// +1 or -1.
+inline double random_sign(Bytes& b) noexcept { return b.flag() ? 1 : -1; }
 
 /// 10^(lo + (hi - lo) u).
 inline double decade(Bytes& b, double lo, double hi) noexcept { return std::pow(10.0, lo + (hi - lo) * b.unit()); }
@@ -192,7 +206,12 @@ inline double velocity(Bytes& b, const Options& o, const AxisLimits& l, bool out
     case 10: return 0.5 * (lo + hi);
     case 11: return hi * 1e-9;
     case 12: return outside ? hi * (1 + 3 * b.unit()) : hi * b.unit();
-    case 13: return outside ? lo * (1 + 3 * b.unit()) - hi * b.unit() : lo * b.unit();
+    case 13: {
+      if (!outside) return lo * b.unit();
+      const double u1 = b.unit();
+      const double u2 = b.unit();
+      return lo * (1 + 3 * u1) - hi * u2;
+    }
     case 14: return o.exotic ? exotic_value(b, hi) : hi * b.unit();
     case 15: return jitter(b, hi * b.unit());
     default: return lo + (hi - lo) * b.unit();
@@ -239,10 +258,19 @@ inline double position(Bytes& b, const Options& o, double s) noexcept {
     case 1:
     case 2:
     case 3: return 0.0;
-    case 4: return s * decade(b, -3, 1) * (b.flag() ? 1 : -1);
-    case 5: return s * decade(b, 1, 4) * (b.flag() ? 1 : -1);
+    case 4: {
+      const double m = s * decade(b, -3, 1);
+      return m * random_sign(b);
+    }
+    case 5: {
+      const double m = s * decade(b, 1, 4);
+      return m * random_sign(b);
+    }
     case 6: return 1e4 * s;
-    case 7: return decade(b, 4, 12) * (b.flag() ? 1 : -1);
+    case 7: {
+      const double m = decade(b, 4, 12);
+      return m * random_sign(b);
+    }
     case 8: return b.flag() ? tolerance::kMaxMagnitude : -tolerance::kMaxMagnitude;
     case 9: return o.exotic ? exotic_value(b, s) : 1e-15;
     default: return s * (2 * b.unit() - 1);
@@ -264,11 +292,20 @@ inline double target_position(Bytes& b, const Options& o, double s, const AxisPr
       if (critical_length(p.current, p.target.velocity, p.target.acceleration, p.limits, L) != Result::Finished) L = 0;
       return jitter(b, p0 + L);
     }
-    case 6: return p0 + s * decade(b, 2, 4) * (b.flag() ? 1 : -1);
+    case 6: {
+      const double m = s * decade(b, 2, 4);
+      return p0 + m * random_sign(b);
+    }
     case 7: return p0 + (b.flag() ? 1e4 : -1e4) * s;
     case 8: return position(b, o, s);
-    case 9: return p0 + s * decade(b, -12, -3) * (b.flag() ? 1 : -1);
-    default: return p0 + s * decade(b, -3, 1) * (b.flag() ? 1 : -1);
+    case 9: {
+      const double m = s * decade(b, -12, -3);
+      return p0 + m * random_sign(b);
+    }
+    default: {
+      const double m = s * decade(b, -3, 1);
+      return p0 + m * random_sign(b);
+    }
   }
 }
 
@@ -336,7 +373,11 @@ inline double duration_near(Bytes& b, const Options& o, const DurationSet& ds) n
     case 10: return o.exotic ? exotic_value(b, ds.t_min) : 0.0;
     case 11: return ds.t_min * b.unit();  // shorter than the optimum
     case 12: return 0.0;
-    default: return e + (ds.t_min + 1) * 4 * b.unit() * b.unit();
+    default: {
+      const double u1 = b.unit();
+      const double u2 = b.unit();
+      return e + (ds.t_min + 1) * 4 * u1 * u2;
+    }
   }
 }
 

@@ -100,20 +100,36 @@ PathInput<N> decode(Bytes& b, const Options& o, int n) {
       case 1: next = last + prev_step * decade(b, -2, 1); break;  // collinear continuation
       case 2: next = last - prev_step * decade(b, -2, 0.2); break;  // U-turn
       case 3:
-        for (int i = 0; i < n; ++i) next[i] = last[i] + (b.flag() ? 1e-15 : s * 1e-9) * (b.flag() ? 1 : -1);
+        for (int i = 0; i < n; ++i) {
+          const double step = b.flag() ? 1e-15 : s * 1e-9;
+          next[i] = last[i] + step * random_sign(b);
+        }
         break;
-      case 4: next[b.below(n)] += s * decade(b, -3, 2) * (b.flag() ? 1 : -1); break;  // one axis only
+      case 4: {  // one axis only (the step first: an assignment's right operand comes first)
+        const double m = s * decade(b, -3, 2);
+        const double step = m * random_sign(b);
+        next[b.below(n)] += step;
+        break;
+      }
       case 5:
         if (o.exotic) {
-          next[b.below(n)] = exotic_value(b, s);
+          const double value = exotic_value(b, s);  // the value, then the axis
+          next[b.below(n)] = value;
           break;
         }
         [[fallthrough]];
       case 6:
-        for (int i = 0; i < n; ++i) next[i] = last[i] + s * decade(b, 1, 4) * (b.flag() ? 1 : -1);
+        for (int i = 0; i < n; ++i) {
+          const double m = s * decade(b, 1, 4);
+          next[i] = last[i] + m * random_sign(b);
+        }
         break;
       default:
-        for (int i = 0; i < n; ++i) next[i] = b.below(4) == 0 ? last[i] : last[i] + s * (2 * b.unit() - 1) * decade(b, -2, 1);
+        for (int i = 0; i < n; ++i) {
+          if (b.below(4) == 0) continue;  // this axis stays
+          const double u = 2 * b.unit() - 1;
+          next[i] = last[i] + s * u * decade(b, -2, 1);
+        }
         break;
     }
     in.positions.push_back(next);
@@ -155,7 +171,11 @@ PathInput<N> decode(Bytes& b, const Options& o, int n) {
     }
   }
   if constexpr (N == Dynamic) {
-    if (o.exotic && b.below(8) == 0) in.positions[b.below(points)].conservativeResize(b.flag() ? n + 1 : n - 1);
+    if (o.exotic && b.below(8) == 0) {
+      const auto k = static_cast<std::size_t>(b.below(points));  // the point, then its size
+      const int size = b.flag() ? n + 1 : n - 1;
+      in.positions[k].conservativeResize(size);
+    }
   }
   return in;
 }
@@ -228,6 +248,7 @@ template <int N>
 void run(Bytes& b, const Options& o, int n) {
   const PathInput<N> in = decode<N>(b, o, n);
   const std::string what = dump(in);
+  decoded(what);
   const Validation v = validate(in);
   PathTrajectory<N> path;
   Validation details;

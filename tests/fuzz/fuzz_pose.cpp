@@ -687,6 +687,7 @@ void check_double_cover(PoseInput in, const PoseTrajectory& t, Bytes& b, const s
 void run_plan(Bytes& b, const Options& o, int kind) {
   const PoseInput in = decode(b, o, kind);
   const std::string what = dump(in);
+  decoded(what);
   const Validation v = validate(in);
   if (obviously_invalid(in) && v.ok()) finding("validate() accepts an invalid input", what);
   PoseTrajectory t;
@@ -722,6 +723,7 @@ void run_online(Bytes& b, const Options& o) {
   const double periods[6] = {0.001, 0.01, 0.004, 0.1, 1.0, 1e-4};
   const double dt = periods[b.below(6)];
   std::string what = dump(in) + "control_period " + number(dt) + "\n";
+  decoded(what);
   PoseOnlineGenerator gen(dt);
   PoseOutput out;
   Validation details;
@@ -756,6 +758,7 @@ void run_online(Bytes& b, const Options& o) {
       what += "cycle " + std::to_string(k) + ": target_pose " + vec(in.target_pose.position) + " " +
               testing::format(in.target_pose.orientation) + ", target_twist " + vec(in.target_twist.linear) + " " +
               vec(in.target_twist.angular) + ", target_twist_rate " + vec(in.target_twist_rate.linear) + "\n";
+      decoded(what);
     }
     const Validation vk = validate(in);
     const PoseOutput before = out;
@@ -908,6 +911,7 @@ void run_path(Bytes& b, const Options& o) {
     }
     for (int st : in.stop_at) what += "stop_at " + std::to_string(st) + "\n";
   }
+  decoded(what);
   const Validation v = validate(in);
   PosePathTrajectory t;
   Validation details;

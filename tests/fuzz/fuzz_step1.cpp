@@ -25,6 +25,7 @@ namespace {
 
 void position_interface(const AxisProblem& p) {
   const std::string in = "solve_min_time\n" + row(p);
+  decoded(in);
   const Validation v = validate(p);
   Profile with_set, alone;
   DurationSet ds;
@@ -79,6 +80,7 @@ void velocity_interface(const AxisProblem& p0) {
   AxisProblem p = p0;
   p.target.position = p.current.position;  // free: validation sees a trivially valid one
   const std::string in = "solve_velocity\n" + row(p);
+  decoded(in);
   const Validation v = validate(p);
   Profile prof;
   DurationSet ds;

@@ -36,6 +36,7 @@ void check(Bytes& b, const Options& o, const AxisProblem& p0, bool velocity) {
   for (int k = 0; k < 4 && (k == 0 || !b.exhausted()); ++k) {
     const double T = duration_near(b, o, ds);
     const std::string at = in + "\nT = " + number(T);
+    decoded(at);
     Profile prof;
     const Result r = velocity ? solve_velocity_for_duration(p.current, p.target.velocity, p.target.acceleration,
                                                             p.limits, T, prof)

@@ -257,6 +257,7 @@ template <int N>
 void run(Bytes& b, const Options& o, int n) {
   const Input<N> in = decode<N>(b, o, n);
   const std::string what = dump(in);
+  decoded(what);
   const Validation v = validate(in);
   Trajectory<N> t = make_trajectory<N>(n);
   Validation details;
