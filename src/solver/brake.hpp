@@ -11,6 +11,11 @@ struct Lim {
   [[nodiscard]] Lim negated() const noexcept { return Lim{-v_min, -v_max, -a_min, -a_max, j}; }
 };
 
+/// The limits of an AxisLimits in solver notation.
+[[nodiscard]] inline Lim lim_of(const AxisLimits& L) noexcept {
+  return Lim{L.max_velocity, L.min_velocity, L.max_acceleration, L.min_acceleration, L.max_jerk};
+}
+
 /// The phases that bring a start state into the admissible set
 ///   S = { v_min <= v <= v_max, a_min <= a <= a_max,
 ///         a > 0 => v + a²/(2j) <= v_max,  a < 0 => v - a²/(2j) >= v_min }

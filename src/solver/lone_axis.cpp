@@ -32,10 +32,7 @@ Result solve_lone_axis(const AxisProblem& p, bool velocity, Profile& profile, Pr
   if (!states_plainly_valid(s, f) || !limits_plainly_valid(p.limits)) return Result::Working;
   if (!target_at_rest && !check_target_kinematics(f.velocity, f.acceleration, p.limits, 0).ok()) return Result::Working;
   const AxisLimits& L = p.limits;
-  const bool inside = start_at_rest || in_admissible_set(s.velocity, s.acceleration,
-                                                         Lim{L.max_velocity, L.min_velocity, L.max_acceleration,
-                                                             L.min_acceleration, L.max_jerk},
-                                                         Tolerances{});
+  const bool inside = start_at_rest || in_admissible_set(s.velocity, s.acceleration, lim_of(L), Tolerances{});
   // (check_brake_range accepts every start inside the limits without computing.)
   if (!inside && !check_brake_range(s, L, 0).ok()) return Result::Working;
   if (velocity) {

@@ -19,7 +19,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   }
   const AxisLimits& L = problem.limits;
   out.start = problem.current;
-  out.lim = Lim{L.max_velocity, L.min_velocity, L.max_acceleration, L.min_acceleration, L.max_jerk};
+  out.lim = lim_of(L);
   Problem1 q;
   q.v_max = L.max_velocity;
   q.v_min = L.min_velocity;
@@ -50,10 +50,12 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
     p.tol.p = tol_p + tolerance::kTravelRelative * std::fabs(p.brake.p);
   };
   after_brake(out);
-  if (out.brake.n == 0) {
+  // Every successful return records whether the problem itself is in range.
+  auto prepared = [&out] {
     out.inside_range = !beyond_supported_range(out, 0);
     return Result::Finished;
-  }
+  };
+  if (out.brake.n == 0) return prepared();
   // Outside the limits: also try the brake that ends at the corner (the limit with
   // zero acceleration) and keep whichever gives the shorter whole motion.
   Prepared corner = out;
@@ -61,8 +63,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   if (!compute_brake(problem.current.velocity, problem.current.acceleration, out.lim, out.tol, corner.brake,
                      BrakeKind::Corner) ||
       corner.brake.duration == out.brake.duration || std::fabs(corner.brake.p) > tolerance::kMaxMagnitude) {
-    out.inside_range = !beyond_supported_range(out, 0);
-    return Result::Finished;
+    return prepared();
   }
   after_brake(corner);
   CandidateList a, b;
@@ -72,8 +73,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   const double ta = na > 0 ? out.brake.duration + a.c[0].duration : inf;
   const double tb = nb > 0 ? corner.brake.duration + b.c[0].duration : inf;
   if (tb < ta) out = corner;
-  out.inside_range = !beyond_supported_range(out, 0);
-  return Result::Finished;
+  return prepared();
 }
 
 bool reaches_target(const Prepared& pr, const Profile& profile, double extra_travel, bool check_position) noexcept {
@@ -99,16 +99,15 @@ bool beyond_supported_range(const Problem1& q, const State& start, double target
   // travel and the braking distances of the start and target velocities up to 1e4,
   // durations up to 1e4 s, and a start outside the limits by at most three times
   // the larger limit's magnitude (the sweeps' brake_start family lies inside).
-  auto outside = [](double x, double lo, double hi) { return std::fabs(x) < lo || std::fabs(x) > hi; };
   const double vs = q.v_max > -q.v_min ? q.v_max : -q.v_min;
   const double as = q.a_max > -q.a_min ? q.a_max : -q.a_min;
   // Every motion that stops from the start velocity, or starts from rest toward the
   // target velocity, travels at least v²/(2 a) at the acceleration limit that does it.
   auto braking = [](double v, double a_up, double a_down) { return v * v / (2 * (v > 0 ? -a_down : a_up)); };
   const double travel = braking(start.velocity, q.a_max, q.a_min) + braking(q.vf, -q.a_min, -q.a_max);
-  return duration > 1e4 || travel > 1e4 || std::fabs(q.D + brake_p) > 1e4 || std::fabs(brake_p) > 1e4 || outside(q.v_max, 1e-3, 1e6) ||
-         (q.v_min != 0 && outside(q.v_min, 1e-3, 1e6)) || outside(q.a_max, 1e-3, 1e6) || outside(q.a_min, 1e-3, 1e6) ||
-         outside(q.j, 1e-3, 1e9) || std::fabs(start.position) > 1e6 || std::fabs(target_position) > 1e6 ||
+  // (Every caller's limits are validated: finite and of the right signs.)
+  return duration > 1e4 || travel > 1e4 || std::fabs(q.D + brake_p) > 1e4 || std::fabs(brake_p) > 1e4 ||
+         !limits_in_supported_range(q) || std::fabs(start.position) > 1e6 || std::fabs(target_position) > 1e6 ||
          start.velocity > q.v_max + 3 * vs || start.velocity < q.v_min - 3 * vs ||
          start.acceleration > q.a_max + 3 * as || start.acceleration < q.a_min - 3 * as || brake_duration > 1e4;
 }

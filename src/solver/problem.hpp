@@ -25,6 +25,17 @@ struct Problem1 {
   }
 };
 
+/// The limits of `q` inside the supported range (ALGORITHM.md §8 and
+/// docs/reliability.md "The supported range"): velocity and acceleration limits in
+/// [1e-3, 1e6] (or `v_min = 0`, a forward-only axis), the jerk limit in [1e-3, 1e9].
+/// False for NaN and for limits of the wrong sign, so that it can stand in for
+/// validation where a lane answers only inside the range.
+[[nodiscard]] inline bool limits_in_supported_range(const Problem1& q) noexcept {
+  auto inside = [](double x, double lo, double hi) { return x >= lo && x <= hi; };
+  return inside(q.v_max, 1e-3, 1e6) && (q.v_min == 0 || inside(-q.v_min, 1e-3, 1e6)) && inside(q.a_max, 1e-3, 1e6) &&
+         inside(-q.a_min, 1e-3, 1e6) && inside(q.j, 1e-3, 1e9);
+}
+
 /// Tolerances of one problem (core/tolerance.hpp scaled to its magnitudes).
 struct Tolerances {
   double p, v, a;             // end state

@@ -237,11 +237,7 @@ bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& res
   // The supported range (beyond_supported_range) of a motion from rest to rest,
   // whose start and target velocities travel nothing: the limits, the positions
   // and the displacement (the duration is tested below).
-  auto inside = [](double x, double lo, double hi) { return x >= lo && x <= hi; };
-  if (!(inside(q.v_max, 1e-3, 1e6) && (q.v_min == 0 || inside(-q.v_min, 1e-3, 1e6)) && inside(q.a_max, 1e-3, 1e6) &&
-        inside(-q.a_min, 1e-3, 1e6) && inside(q.j, 1e-3, 1e9) && ps <= 1e6 && std::fabs(q.D) <= 1e4)) {
-    return false;
-  }
+  if (!(limits_in_supported_range(q) && ps <= 1e6 && std::fabs(q.D) <= 1e4)) return false;
   Shape sh;
   if (!shape_of(q, sh)) {
     result = Result::ErrorPositionUnreachable;

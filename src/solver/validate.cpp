@@ -75,7 +75,7 @@ Validation check_brake_range(const State& current, const AxisLimits& L, int axis
   // out there, and the solver used to return such a profile as Finished, ending
   // 1e31 away from the target. Refuse it as out of range instead (the report
   // names the start value that needs the brake; describe() explains).
-  const Lim l{L.max_velocity, L.min_velocity, L.max_acceleration, L.min_acceleration, L.max_jerk};
+  const Lim l = lim_of(L);
   // Every tolerance is >= 0, so a state admissible without them is admissible with
   // them: the common case (a start within the limits) skips the tolerances.
   if (in_admissible_set(current.velocity, current.acceleration, l, Tolerances{})) return Validation{};

@@ -23,7 +23,7 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
     if (v.ok()) v = check_brake_range(current, L, -1);
     if (!v.ok()) return v.code;
   }
-  const Lim lim{L.max_velocity, L.min_velocity, L.max_acceleration, L.min_acceleration, L.max_jerk};
+  const Lim lim = lim_of(L);
   Problem1& q = out.q;
   q.v_max = lim.v_max;
   q.v_min = lim.v_min;

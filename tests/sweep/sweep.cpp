@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "softmotion/solver/solver.hpp"
+#include "support/random_inputs.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference.hpp"
 #include "support/sync_check.hpp"
@@ -90,17 +91,7 @@ std::mutex print_mutex;
 /// for what the lane hands back); else what differs.
 std::string lane_disagreement(const AxisProblem& p) {
   Input<1> in;
-  in.current_position[0] = p.current.position;
-  in.current_velocity[0] = p.current.velocity;
-  in.current_acceleration[0] = p.current.acceleration;
-  in.target_position[0] = p.target.position;
-  in.target_velocity[0] = p.target.velocity;
-  in.target_acceleration[0] = p.target.acceleration;
-  in.max_velocity[0] = p.limits.max_velocity;
-  in.max_acceleration[0] = p.limits.max_acceleration;
-  in.max_jerk[0] = p.limits.max_jerk;
-  in.min_velocity = Vector<1>::Constant(p.limits.min_velocity);
-  in.min_acceleration = Vector<1>::Constant(p.limits.min_acceleration);
+  set_axis(in, 0, p);
   for (ControlInterface ci : {ControlInterface::Position, ControlInterface::Velocity}) {
     in.control_interface = ci;
     Trajectory<1> t;

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "softmotion/softmotion.hpp"
+#include "support/random_inputs.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference.hpp"
 
@@ -134,22 +135,6 @@ TEST(SynchronizerTest, DynamicAndFixedAxisCountsAgree) {
   for (int i = 0; i < 3; ++i) EXPECT_EQ(tf.profile(i).phase_count(), td.profile(i).phase_count());
 }
 
-// The one-axis input of a one-axis problem.
-template <int N>
-void fill_one_axis(const AxisProblem& p, Input<N>& in) {
-  in.current_position[0] = p.current.position;
-  in.current_velocity[0] = p.current.velocity;
-  in.current_acceleration[0] = p.current.acceleration;
-  in.target_position[0] = p.target.position;
-  in.target_velocity[0] = p.target.velocity;
-  in.target_acceleration[0] = p.target.acceleration;
-  in.max_velocity[0] = p.limits.max_velocity;
-  in.max_acceleration[0] = p.limits.max_acceleration;
-  in.max_jerk[0] = p.limits.max_jerk;
-  in.min_velocity = Vector<N>::Constant(1, p.limits.min_velocity);
-  in.min_acceleration = Vector<N>::Constant(1, p.limits.min_acceleration);
-}
-
 // calculate answers a lone axis in one pass (detail::lone_axis_lane); a per-axis
 // control interface sends the same input down the general path. Both must give
 // the same trajectory, bit for bit, for every kind of problem, both interfaces,
@@ -171,14 +156,14 @@ TEST(SynchronizerTest, OneAxisLaneAnswersExactlyAsTheGeneralPath) {
     for (int k = 0; k < 3000; ++k) {
       const AxisProblem p = testing::random_problem(rng, family);
       Input<1> in;
-      fill_one_axis(p, in);
+      testing::set_axis(in, 0, p);
       in.control_interface = rng.chance(0.3) ? ControlInterface::Velocity : ControlInterface::Position;
       in.synchronization = modes[rng.integer(0, 2)];
       if (rng.chance(0.2)) in.minimum_duration = rng.uniform(0, 5);
       Input<1> via_general = in;
       via_general.per_axis_control_interface = std::array<ControlInterface, 1>{in.control_interface};
       Input<Dynamic> in_dynamic(1);
-      fill_one_axis(p, in_dynamic);
+      testing::set_axis(in_dynamic, 0, p);
       in_dynamic.control_interface = in.control_interface;
       in_dynamic.synchronization = in.synchronization;
       in_dynamic.minimum_duration = in.minimum_duration;

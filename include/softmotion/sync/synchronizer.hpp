@@ -1,6 +1,7 @@
 // softmotion — the offline N-axis calculation (ALGORITHM.md §9, paper §III-B).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -67,6 +68,15 @@ inline double next_multiple(double T, double dt) noexcept {
   return (k > 0 ? k : 0.0) * dt;
 }
 
+/// The nine vectors of an input that always have one entry per axis (validate()
+/// names their fields in this order).
+template <int N>
+std::array<const Vector<N>*, 9> per_axis_vectors(const Input<N>& in) noexcept {
+  return {&in.current_position, &in.current_velocity, &in.current_acceleration,
+          &in.target_position,  &in.target_velocity,  &in.target_acceleration,
+          &in.max_velocity,     &in.max_acceleration, &in.max_jerk};
+}
+
 /// A single axis at its own optimum, validated and solved in one pass
 /// (solve_lone_axis): the commonest call, for which the general path's
 /// bookkeeping cost as much as the closed form. True when it answered (the
@@ -77,10 +87,7 @@ template <int N>
 bool lone_axis_lane(const Input<N>& in, Trajectory<N>& traj) noexcept {
   using Access = TrajectoryAccess<N>;
   if constexpr (N == Dynamic) {
-    const Vector<N>* vectors[9] = {&in.current_position, &in.current_velocity, &in.current_acceleration,
-                                   &in.target_position,  &in.target_velocity,  &in.target_acceleration,
-                                   &in.max_velocity,     &in.max_acceleration, &in.max_jerk};
-    for (const Vector<N>* v : vectors) {
+    for (const Vector<N>* v : per_axis_vectors(in)) {
       if (v->size() != 1) return false;
     }
     if ((in.min_velocity && in.min_velocity->size() != 1) || (in.min_acceleration && in.min_acceleration->size() != 1) ||
@@ -122,9 +129,7 @@ template <int N>
 [[nodiscard]] Validation validate(const Input<N>& in) noexcept {
   const int n = in.axes();
   if (n < 1) return Validation{Result::ErrorSizeMismatch, Field::CurrentPosition, -1, 0.0, 1.0};
-  const Vector<N>* vectors[9] = {&in.current_position, &in.current_velocity, &in.current_acceleration,
-                                 &in.target_position,  &in.target_velocity,  &in.target_acceleration,
-                                 &in.max_velocity,     &in.max_acceleration, &in.max_jerk};
+  const std::array<const Vector<N>*, 9> vectors = detail::per_axis_vectors(in);
   const Field fields[9] = {Field::CurrentPosition, Field::CurrentVelocity, Field::CurrentAcceleration,
                            Field::TargetPosition,  Field::TargetVelocity,  Field::TargetAcceleration,
                            Field::MaxVelocity,     Field::MaxAcceleration, Field::MaxJerk};
