@@ -112,10 +112,34 @@ bool beyond_supported_range(const Problem1& q, const State& start, double target
          start.acceleration > q.a_max + 3 * as || start.acceleration < q.a_min - 3 * as || brake_duration > 1e4;
 }
 
+bool beyond_supported_range_for_position(const Problem1& q, const State& start, double target_position,
+                                         double brake_p, double brake_duration, double duration) noexcept {
+  // A position target also asks the start to turn within 1e4 (turning_distance); the
+  // velocity interface's answers are judged on their velocity, which that travel
+  // does not disturb.
+  return beyond_supported_range(q, start, target_position, brake_p, brake_duration, duration) ||
+         turning_distance(start.velocity, start.acceleration, q.j) > 1e4;
+}
+
+double turning_distance(double v0, double a0, double jerk) noexcept {
+  // The start state's own momentum: with the jerk at its limit against it and no
+  // acceleration limit at all, v(t) = v0 + a0 t - J t²/2 (signs taken along the
+  // velocity the state heads for once its acceleration is gone, v0 + a0|a0|/(2J))
+  // turns at the later root t = (a0 + sqrt(a0² + 2 J v0)) / J, after covering
+  // v0 t + a0 t²/2 - J t³/6. A start at a = 1.2e6 against a jerk of 2e6 covers 2.5e5
+  // before it can turn, whatever its target and acceleration limits (fuzzing).
+  if (v0 + a0 * (a0 < 0 ? -a0 : a0) / (2 * jerk) < 0) {
+    v0 = -v0;
+    a0 = -a0;
+  }
+  const double t = (a0 + std::sqrt(a0 * a0 + 2 * jerk * v0)) / jerk;
+  return t * (v0 + t * (a0 / 2 - jerk * t / 6));
+}
+
 bool beyond_supported_range(const Prepared& pr, double duration) noexcept {
   if (pr.inside_range) return duration > 1e4;  // the only term that depends on the duration
-  return beyond_supported_range(pr.q, pr.start, pr.start.position + pr.brake.p + pr.q.D, pr.brake.p,
-                                pr.brake.duration, duration);
+  return beyond_supported_range_for_position(pr.q, pr.start, pr.start.position + pr.brake.p + pr.q.D, pr.brake.p,
+                                             pr.brake.duration, duration);
 }
 
 bool beyond_supported_range(const AxisProblem& p, double duration) noexcept {
@@ -128,7 +152,7 @@ bool beyond_supported_range(const AxisProblem& p, double duration) noexcept {
   q.vf = p.target.velocity;
   q.af = p.target.acceleration;
   q.D = p.target.position - p.current.position;
-  return beyond_supported_range(q, p.current, p.target.position, 0, 0, duration);
+  return beyond_supported_range_for_position(q, p.current, p.target.position, 0, 0, duration);
 }
 
 Result brake_failure(const Problem1& q, const State& start, double target_position, double target_velocity,
@@ -140,8 +164,9 @@ Result brake_failure(const Problem1& q, const State& start, double target_positi
   Problem1 r = q;
   r.D = target_position - start.position - b.p;
   r.vf = target_velocity;
-  return beyond_supported_range(r, start, target_position, b.p, b.duration, b.duration) ? Result::ErrorOutOfRange
-                                                                                         : Result::ErrorNoSolution;
+  return beyond_supported_range_for_position(r, start, target_position, b.p, b.duration, b.duration)
+             ? Result::ErrorOutOfRange
+             : Result::ErrorNoSolution;
 }
 
 Result fallback_failure(const Prepared& pr, double duration) noexcept {

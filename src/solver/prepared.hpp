@@ -78,9 +78,18 @@ Result fallback_failure(const Prepared& pr, double duration) noexcept;
 /// range of ALGORITHM.md §8.
 bool beyond_supported_range(const Prepared& pr, double duration) noexcept;
 /// The same from the parts of a Prepared (q after the brake of displacement
-/// `brake_p` and duration `brake_duration` [s]).
+/// `brake_p` and duration `brake_duration` [s]), for the velocity interface.
 bool beyond_supported_range(const Problem1& q, const State& start, double target_position, double brake_p,
                             double brake_duration, double duration) noexcept;
+/// The same for a position target: also true when the start cannot turn within 1e4
+/// (turning_distance).
+bool beyond_supported_range_for_position(const Problem1& q, const State& start, double target_position,
+                                         double brake_p, double brake_duration, double duration) noexcept;
+
+/// How far a start of velocity `v0` and acceleration `a0` travels before it can
+/// turn, with its jerk at `jerk` against it and no acceleration limit: a lower
+/// bound on what any motion from it covers (the supported range asks ≤ 1e4).
+double turning_distance(double v0, double a0, double jerk) noexcept;
 
 /// The code for a start that compute_brake could not bring into the admissible set
 /// (the limits of q, the failed brake b): ErrorOutOfRange beyond the supported

@@ -190,12 +190,29 @@ TEST(NumericRangeTest, BeyondTheRangeEveryInputGetsAClearCode) {
   const Validation v = validate(brake, 0);
   EXPECT_EQ(v.code, Result::ErrorOutOfRange);
   EXPECT_EQ(v.field, Field::CurrentAcceleration);
+  // A start that covers more than 1e4 before it can turn lies beyond the range,
+  // whatever its target: from rest at a = J·(1.5e4)^(1/3) it covers exactly
+  // (2/3) a³/J² = 1e4 with the jerk at its limit against it (fuzzing: a = 1.16e6
+  // against a jerk of 2e6 covers 2.5e5, and double precision missed its target).
+  Profile prof;
+  const AxisLimits slow{1e3, -1e3, 100, -100, 1};
+  EXPECT_FALSE(detail::beyond_supported_range(AxisProblem{{0, 0, 24}, {0, 0, 0}, slow}, 0));   // covers 9216
+  EXPECT_TRUE(detail::beyond_supported_range(AxisProblem{{0, 0, 25}, {0, 0, 0}, slow}, 0));    // covers 10417
+  EXPECT_TRUE(detail::beyond_supported_range(AxisProblem{{0, 0, -25}, {0, 0, 0}, slow}, 0));   // the same backwards
+  EXPECT_FALSE(detail::beyond_supported_range(AxisProblem{{0, -10, 24}, {0, 0, 0}, slow}, 0)); // heading back first
+  const AxisProblem momentum{{0, -1.0000000000000001e-15, 1161396.6007815965},
+                             {-0.25435027516071085, 0.26051572131065631, -1.0000000000000001e-15},
+                             {0.56532774159251198, -331466.36054791766, 3.5236288563323668, -1000000,
+                              2034659.0557144254}};
+  EXPECT_TRUE(detail::beyond_supported_range(momentum, 0));
+  const Result rm = solve_min_time(momentum, prof);
+  EXPECT_TRUE(rm == Result::ErrorOutOfRange || (rm == Result::Finished && ProfileIsValid(prof, momentum)))
+      << to_string(rm);
   // A motion of 2e12 s (stopping from -9.4e5 at 0.25): refused, not answered wrongly.
   const AxisProblem far{{-0.078026259426228595, -938992.08468538302, -0.089166425972412422},
                         {-0.84569854180483994, 0, 0},
                         {1.0068041365642, -963983.45730335242, 0.25029004694830398, -0.25029004694830387,
                          0.25073013289501128}};
-  Profile prof;
   const Result r = solve_min_time(far, prof);
   EXPECT_TRUE(r == Result::ErrorOutOfRange || (r == Result::Finished && ProfileIsValid(prof, far))) << to_string(r);
   // Durations: requested beyond kMaxDuration.
