@@ -103,14 +103,6 @@ void settle(Brake& b, double v0, double a0) noexcept {
 
 }  // namespace
 
-bool in_admissible_set(double v, double a, const Lim& l, const Tolerances& tol) noexcept {
-  if (a > l.a_max + tol.a_limit || a < l.a_min - tol.a_limit) return false;
-  if (v > l.v_max + tol.v_limit || v < l.v_min - tol.v_limit) return false;
-  if (a > 0 && v + a * a / (2 * l.j) > l.v_max + tol.v_limit) return false;
-  if (a < 0 && v - a * a / (2 * l.j) < l.v_min - tol.v_limit) return false;
-  return true;
-}
-
 bool compute_brake(double v0, double a0, const Lim& l, const Tolerances& tol, Brake& out, BrakeKind kind) noexcept {
   out = Brake{};
   out.v = v0;

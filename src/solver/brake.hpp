@@ -29,8 +29,15 @@ struct Brake {
   double p = 0, v = 0, a = 0;  // state after the brake (p relative to the start)
 };
 
-/// True when (v, a) lies in S (within the tolerances).
-[[nodiscard]] bool in_admissible_set(double v, double a, const Lim& l, const Tolerances& tol) noexcept;
+/// True when (v, a) lies in S (within the tolerances). Inline: every one-axis
+/// answer asks it once.
+[[nodiscard]] inline bool in_admissible_set(double v, double a, const Lim& l, const Tolerances& tol) noexcept {
+  if (a > l.a_max + tol.a_limit || a < l.a_min - tol.a_limit) return false;
+  if (v > l.v_max + tol.v_limit || v < l.v_min - tol.v_limit) return false;
+  if (a > 0 && v + a * a / (2 * l.j) > l.v_max + tol.v_limit) return false;
+  if (a < 0 && v - a * a / (2 * l.j) < l.v_min - tol.v_limit) return false;
+  return true;
+}
 
 /// FastestEntry: into S as early as possible. Corner: into S at the corner
 /// (v_max, 0) (or (v_min, 0)), so that the motion can go on at the limit.

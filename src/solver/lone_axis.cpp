@@ -7,13 +7,48 @@
 // closed form it wraps. Here every check that the general path would make runs
 // once, as one pass of comparisons for the common case; whatever that pass does
 // not plainly accept goes back to the general path, which names the field.
+#include <cmath>
+
 #include "brake.hpp"
+#include "families.hpp"
 #include "rest_to_rest.hpp"
 #include "softmotion/solver/solver.hpp"
 #include "validate_internal.hpp"
 #include "velocity_step2.hpp"
 
 namespace softmotion::detail {
+
+namespace {
+
+/// The time-optimal velocity-interface profile of a validated problem whose limits
+/// lie inside the supported range (limits_in_supported_range) and whose start lies
+/// in the admissible set without tolerances (no brake): the answer of
+/// solve_velocity_prevalidated without its general set-up. Here rather than in
+/// velocity_interface.cpp so that it inlines into the lane.
+inline Result velocity_from_inside(const State& current, double vf, double af, const AxisLimits& L,
+                                   Profile& profile) noexcept {
+  // velocity_min_time for a start in the admissible set without tolerances: no
+  // brake (compute_brake would return none), so the set-up reduces to the limits,
+  // and only the travel is range-tested (check_velocity_beyond_range).
+  Pulse pulse;
+  velocity_pulse_shape(current.acceleration, current.velocity, af, vf, L.max_acceleration, L.min_acceleration,
+                       L.max_jerk, pulse);
+  profile.reset(current);
+  profile.append(pulse.t, pulse.jerk, 3);
+  // Of beyond_supported_range's terms only these can be true here: the limits are
+  // inside the supported range, the start inside the limits, there is no brake,
+  // and the target position is the start's.
+  if (profile.duration() <= 1e4 &&
+      braking_travel(current.velocity, vf, L.max_acceleration, L.min_acceleration) <= 1e4 &&
+      std::fabs(current.position) <= 1e6) {
+    return Result::Finished;
+  }
+  VelocityPrepared vp;  // beyond the range: the full check, on the full set-up
+  const Result r = prepare_velocity(current, vf, af, L, vp, true);
+  return r == Result::Finished ? check_velocity_beyond_range(current, vp, r, profile) : r;
+}
+
+}  // namespace
 
 Result solve_lone_axis(const AxisProblem& p, bool velocity, Profile& profile, PreparedAxis& keep) noexcept {
   const State& s = p.current;
@@ -29,9 +64,15 @@ Result solve_lone_axis(const AxisProblem& p, bool velocity, Profile& profile, Pr
     Result r = Result::Finished;
     if (rest_to_rest_lane(p, profile, r)) return r;
   }
-  if (!states_plainly_valid(s, f) || !limits_plainly_valid(p.limits)) return Result::Working;
-  if (!target_at_rest && !check_target_kinematics(f.velocity, f.acceleration, p.limits, 0).ok()) return Result::Working;
   const AxisLimits& L = p.limits;
+  // A velocity axis takes the lane only with its limits inside the supported range,
+  // which implies limits_plainly_valid and is what velocity_from_inside's range test
+  // would ask of them again.
+  const bool limits_ok = velocity ? limits_in_supported_range(L.max_velocity, L.min_velocity, L.max_acceleration,
+                                                              L.min_acceleration, L.max_jerk)
+                                  : limits_plainly_valid(L);
+  if (!limits_ok || !states_plainly_valid(s, f)) return Result::Working;
+  if (!target_at_rest && !check_target_kinematics(f.velocity, f.acceleration, L, 0).ok()) return Result::Working;
   const bool inside = start_at_rest || in_admissible_set(s.velocity, s.acceleration, lim_of(L), Tolerances{});
   // (check_brake_range accepts every start inside the limits without computing.)
   if (!inside && !check_brake_range(s, L, 0).ok()) return Result::Working;

@@ -101,10 +101,7 @@ bool beyond_supported_range(const Problem1& q, const State& start, double target
   // the larger limit's magnitude (the sweeps' brake_start family lies inside).
   const double vs = q.v_max > -q.v_min ? q.v_max : -q.v_min;
   const double as = q.a_max > -q.a_min ? q.a_max : -q.a_min;
-  // Every motion that stops from the start velocity, or starts from rest toward the
-  // target velocity, travels at least v²/(2 a) at the acceleration limit that does it.
-  auto braking = [](double v, double a_up, double a_down) { return v * v / (2 * (v > 0 ? -a_down : a_up)); };
-  const double travel = braking(start.velocity, q.a_max, q.a_min) + braking(q.vf, -q.a_min, -q.a_max);
+  const double travel = braking_travel(start.velocity, q.vf, q.a_max, q.a_min);
   // (Every caller's limits are validated: finite and of the right signs.)
   return duration > 1e4 || travel > 1e4 || std::fabs(q.D + brake_p) > 1e4 || std::fabs(brake_p) > 1e4 ||
          !limits_in_supported_range(q) || std::fabs(start.position) > 1e6 || std::fabs(target_position) > 1e6 ||

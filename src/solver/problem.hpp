@@ -30,10 +30,22 @@ struct Problem1 {
 /// [1e-3, 1e6] (or `v_min = 0`, a forward-only axis), the jerk limit in [1e-3, 1e9].
 /// False for NaN and for limits of the wrong sign, so that it can stand in for
 /// validation where a lane answers only inside the range.
-[[nodiscard]] inline bool limits_in_supported_range(const Problem1& q) noexcept {
+[[nodiscard]] inline bool limits_in_supported_range(double v_max, double v_min, double a_max, double a_min,
+                                                    double j) noexcept {
   auto inside = [](double x, double lo, double hi) { return x >= lo && x <= hi; };
-  return inside(q.v_max, 1e-3, 1e6) && (q.v_min == 0 || inside(-q.v_min, 1e-3, 1e6)) && inside(q.a_max, 1e-3, 1e6) &&
-         inside(-q.a_min, 1e-3, 1e6) && inside(q.j, 1e-3, 1e9);
+  return inside(v_max, 1e-3, 1e6) && (v_min == 0 || inside(-v_min, 1e-3, 1e6)) && inside(a_max, 1e-3, 1e6) &&
+         inside(-a_min, 1e-3, 1e6) && inside(j, 1e-3, 1e9);
+}
+[[nodiscard]] inline bool limits_in_supported_range(const Problem1& q) noexcept {
+  return limits_in_supported_range(q.v_max, q.v_min, q.a_max, q.a_min, q.j);
+}
+
+/// The least any motion from a start velocity `v0` to a target velocity `vf` travels:
+/// stopping from v0, and reaching vf from rest, each take v²/(2 a) at the
+/// acceleration limit that does it (a term of the supported range, ≤ 1e4).
+[[nodiscard]] inline double braking_travel(double v0, double vf, double a_max, double a_min) noexcept {
+  auto braking = [](double v, double a_up, double a_down) { return v * v / (2 * (v > 0 ? -a_down : a_up)); };
+  return braking(v0, a_max, a_min) + braking(vf, -a_min, -a_max);
 }
 
 /// Tolerances of one problem (core/tolerance.hpp scaled to its magnitudes).

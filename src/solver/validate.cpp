@@ -28,45 +28,6 @@ Validation check_state(const State& s, Field position, int axis) noexcept {
   return check_value(s.acceleration, fa, axis);
 }
 
-Validation check_target_kinematics(double vf, double af, const AxisLimits& l, int axis) noexcept {
-  // The excess the solver itself accepts (kLimitSolver), not the tests' kLimit: a
-  // target it would have to exceed a limit by more to reach is refused here rather
-  // than answered with a failure (the long sweeps: a forward-only axis arriving at
-  // v = 0 with a = 1.6e-6, which needs a 1.1e-12 dip below v_min = 0).
-  // (Not std::fmax, a library call: every caller has validated the limits finite.)
-  const double vs = l.max_velocity > -l.min_velocity ? l.max_velocity : -l.min_velocity;
-  const double as = l.max_acceleration > -l.min_acceleration ? l.max_acceleration : -l.min_acceleration;
-  const double tv = tolerance::scaled(tolerance::kLimitSolver, vs);
-  const double ta = tolerance::scaled(tolerance::kLimitSolver, as);
-  if (vf > l.max_velocity + tv) return Validation{Result::ErrorTargetOutsideLimits, Field::TargetVelocity, axis, vf, l.max_velocity};
-  if (vf < l.min_velocity - tv) return Validation{Result::ErrorTargetOutsideLimits, Field::TargetVelocity, axis, vf, l.min_velocity};
-  if (af > l.max_acceleration + ta) {
-    return Validation{Result::ErrorTargetOutsideLimits, Field::TargetAcceleration, axis, af, l.max_acceleration};
-  }
-  if (af < l.min_acceleration - ta) {
-    return Validation{Result::ErrorTargetOutsideLimits, Field::TargetAcceleration, axis, af, l.min_acceleration};
-  }
-  // Arriving with a < 0 means the velocity was higher just before: at least
-  // vf + af²/(2j) (the fastest approach, a jerk ramp from a = 0). Mirror for a > 0.
-  const double ramp = af * af / (2 * l.max_jerk);
-  if (af < 0 && vf + ramp > l.max_velocity + tv) {
-    return Validation{Result::ErrorTargetUnreachable, Field::TargetAcceleration, axis, af, l.max_velocity};
-  }
-  if (af > 0 && vf - ramp < l.min_velocity - tv) {
-    return Validation{Result::ErrorTargetUnreachable, Field::TargetAcceleration, axis, af, l.min_velocity};
-  }
-  // And after arriving, the acceleration must be able to return to zero inside the
-  // limits (the target must not be doomed): with a > 0 the velocity still rises by
-  // a²/(2j) at least. Otherwise every continuation crosses a limit.
-  if (af > 0 && vf + ramp > l.max_velocity + tv) {
-    return Validation{Result::ErrorTargetUnholdable, Field::TargetAcceleration, axis, af, l.max_velocity};
-  }
-  if (af < 0 && vf - ramp < l.min_velocity - tv) {
-    return Validation{Result::ErrorTargetUnholdable, Field::TargetAcceleration, axis, af, l.min_velocity};
-  }
-  return Validation{};
-}
-
 Validation check_brake_range(const State& current, const AxisLimits& L, int axis) noexcept {
   // A start state outside the limits is valid input: the profile brakes first
   // (ALGORITHM.md §5). But with a tiny jerk limit and a large excess acceleration

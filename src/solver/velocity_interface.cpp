@@ -115,33 +115,6 @@ Result velocity_min_time(const State& current, double target_velocity, double ta
 }
 }  // namespace
 
-Result velocity_from_inside(const State& current, double vf, double af, const AxisLimits& L,
-                            Profile& profile) noexcept {
-  // velocity_min_time for a start in the admissible set without tolerances: no
-  // brake (compute_brake would return none), so the set-up reduces to the limits,
-  // and only the travel is range-tested (check_velocity_beyond_range).
-  Pulse pulse;
-  velocity_pulse_shape(current.acceleration, current.velocity, af, vf, L.max_acceleration, L.min_acceleration,
-                       L.max_jerk, pulse);
-  profile.reset(current);
-  profile.append(pulse.t, pulse.jerk, 3);
-  Problem1 q;
-  q.v0 = current.velocity;
-  q.a0 = current.acceleration;
-  q.D = 0;
-  q.vf = vf;
-  q.af = af;
-  q.v_max = L.max_velocity;
-  q.v_min = L.min_velocity;
-  q.a_max = L.max_acceleration;
-  q.a_min = L.min_acceleration;
-  q.j = L.max_jerk;
-  if (!beyond_supported_range(q, current, current.position, 0, 0, profile.duration())) return Result::Finished;
-  VelocityPrepared vp;  // beyond the range: the full check, on the full set-up
-  const Result r = prepare_velocity(current, vf, af, L, vp, true);
-  return r == Result::Finished ? check_velocity_beyond_range(current, vp, r, profile) : r;
-}
-
 Result solve_velocity_prevalidated(const State& current, double target_velocity, double target_acceleration,
                                    const AxisLimits& limits, Profile& profile, DurationSet* durations) noexcept {
   return velocity_min_time(current, target_velocity, target_acceleration, limits, profile, durations, true);

@@ -24,11 +24,6 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
 Result check_velocity_beyond_range(const State& start, const VelocityPrepared& vp, Result r,
                                    const Profile& profile) noexcept;
 
-/// The time-optimal velocity-interface profile of a validated problem whose start
-/// lies in the admissible set without tolerances (no brake): the answer of
-/// solve_velocity_prevalidated without its general set-up (the lone-axis lane).
-Result velocity_from_inside(const State& current, double vf, double af, const AxisLimits& L,
-                            Profile& profile) noexcept;
 
 /// Profile = brake phases then the candidate's phases.
 void build_velocity_profile(const State& start, const Brake& brake, const Candidate& c, Profile& profile) noexcept;
