@@ -11,6 +11,7 @@
 
 #include "brake.hpp"
 #include "families.hpp"
+#include "lone_axis.hpp"
 #include "rest_to_rest.hpp"
 #include "softmotion/solver/solver.hpp"
 #include "validate_internal.hpp"
@@ -50,20 +51,13 @@ inline Result velocity_from_inside(const State& current, double vf, double af, c
 
 }  // namespace
 
-Result solve_lone_axis(const AxisProblem& p, bool velocity, Profile& profile, PreparedAxis& keep) noexcept {
+Result solve_lone_axis_moving(const AxisProblem& p, bool velocity, Profile& profile, PreparedAxis& keep) noexcept {
   const State& s = p.current;
   const State& f = p.target;
   // A target at rest and a start at rest lie inside any valid limits (validate()'s
   // last two checks pass without computing anything).
   const bool target_at_rest = f.velocity == 0 && f.acceleration == 0;
   const bool start_at_rest = s.velocity == 0 && s.acceleration == 0;
-  if (!velocity && start_at_rest && target_at_rest) {
-    // rest_to_rest_lane answers only inside the supported range, whose bounds on
-    // the limits and positions imply everything validate() asks of such a problem.
-    keep.ready = false;  // as solve_min_time_keep leaves it on this lane
-    Result r = Result::Finished;
-    if (rest_to_rest_lane(p, profile, r)) return r;
-  }
   const AxisLimits& L = p.limits;
   // A velocity axis takes the lane only with its limits inside the supported range,
   // which implies limits_plainly_valid and is what velocity_from_inside's range test
@@ -81,6 +75,16 @@ Result solve_lone_axis(const AxisProblem& p, bool velocity, Profile& profile, Pr
                   : solve_velocity_prevalidated(s, f.velocity, f.acceleration, L, profile, nullptr);
   }
   return solve_min_time_keep(p, profile, nullptr, keep);
+}
+
+Result solve_lone_axis(const AxisProblem& p, bool velocity, Profile& profile, PreparedAxis& keep) noexcept {
+  // Both ways out are tail calls, so that neither pays for the other's register saves.
+  const State& s = p.current;
+  const State& f = p.target;
+  if (!velocity && s.velocity == 0 && s.acceleration == 0 && f.velocity == 0 && f.acceleration == 0) {
+    return solve_lone_rest_to_rest(p, profile, keep);
+  }
+  return solve_lone_axis_moving(p, velocity, profile, keep);
 }
 
 }  // namespace softmotion::detail

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "lone_axis.hpp"
 #include "profile_writer.hpp"
 #include "rest_to_rest.hpp"
 #include "softmotion/core/tolerance.hpp"
@@ -219,7 +220,11 @@ bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* ti
   return true;
 }
 
-bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& result) noexcept {
+// rest_to_rest_lane's body, inlined into both of its callers here.
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((always_inline))
+#endif
+inline bool answer_at_rest(const AxisProblem& problem, Profile& profile, Result& result) noexcept {
   const State& s = problem.current;
   const State& f = problem.target;
   if (s.velocity != 0 || s.acceleration != 0 || f.velocity != 0 || f.acceleration != 0) return false;
@@ -247,6 +252,19 @@ bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& res
   write_profile(s, sh, q.j, profile);
   result = Result::Finished;
   return true;
+}
+
+bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& result) noexcept {
+  return answer_at_rest(problem, profile, result);
+}
+
+Result solve_lone_rest_to_rest(const AxisProblem& p, Profile& profile, PreparedAxis& keep) noexcept {
+  // rest_to_rest_lane answers only inside the supported range, whose bounds on
+  // the limits and positions imply everything validate() asks of such a problem.
+  keep.ready = false;  // as solve_min_time_keep leaves it on this lane
+  Result r = Result::Finished;
+  if (answer_at_rest(p, profile, r)) return r;
+  return solve_lone_axis_moving(p, false, profile, keep);
 }
 
 }  // namespace detail
