@@ -125,12 +125,14 @@ double turning_distance(double v0, double a0, double jerk) noexcept {
   // turns at the later root t = (a0 + sqrt(a0² + 2 J v0)) / J, after covering
   // v0 t + a0 t²/2 - J t³/6. A start at a = 1.2e6 against a jerk of 2e6 covers 2.5e5
   // before it can turn, whatever its target and acceleration limits (fuzzing).
-  if (v0 + a0 * (a0 < 0 ? -a0 : a0) / (2 * jerk) < 0) {
-    v0 = -v0;
-    a0 = -a0;
-  }
-  const double t = (a0 + std::sqrt(a0 * a0 + 2 * jerk * v0)) / jerk;
-  return t * (v0 + t * (a0 / 2 - jerk * t / 6));
+  // (A bound, not an answer: rounding may pick either heading where the velocity
+  // ahead is 0, and both then cover about nothing.)
+  const double heading = 2 * jerk * v0 + a0 * std::fabs(a0) < 0 ? -1.0 : 1.0;
+  v0 *= heading;
+  a0 *= heading;
+  const double r = a0 * a0 + 2 * jerk * v0;
+  const double t = (a0 + std::sqrt(r > 0 ? r : 0.0)) * (1 / jerk);
+  return t * (v0 + t * (0.5 * a0 - jerk * t * (1.0 / 6)));
 }
 
 bool beyond_supported_range(const Prepared& pr, double duration) noexcept {

@@ -28,51 +28,38 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   const double dv = v_e - v_s;
   const double ramp = std::fabs(a_e - a_s) * (a_e + a_s) * half_ij;
   const double sq = 0.5 * (a_s * a_s + a_e * a_e);
-  double peak, hold;
-  if (dv >= ramp) {
-    // x > 0 ? x : 0 rather than std::fmax, a library call; both give 0 for NaN.
-    const double p2 = j * dv + sq;
-    peak = std::sqrt(p2 > 0 ? p2 : 0.0);
-    if (peak < a_s) peak = a_s;  // rounding at the ramp boundary
-    if (peak < a_e) peak = a_e;
-    hold = 0;
-    if (peak > a_max) {
-      // Never below a start or end acceleration that lies on a_max within rounding:
-      // a peak an ulp under a_s gave t[0] = -2e-18, clamped to 0 later, and left
-      // a_s - a_max (4e-13, fuzzing) after the pulse, which a following cruise of
-      // 1000 s turned into a velocity-limit violation.
-      peak = a_max;
-      const double on_limit = a_max + kOnLimit * (a_max > 1 ? a_max : 1);
-      if (peak < a_s && a_s <= on_limit) peak = a_s;
-      if (peak < a_e && a_e <= on_limit) peak = a_e;
-      hold = (dv - (2 * peak * peak - a_s * a_s - a_e * a_e) * half_ij) / peak;
-    }
-    out.t[0] = (peak - a_s) * ij;
-    out.t[1] = hold > 0 ? hold : 0;
-    out.t[2] = (peak - a_e) * ij;
-    out.jerk[0] = j;
-    out.jerk[1] = 0;
-    out.jerk[2] = -j;
-  } else {
-    const double p2 = -j * dv + sq;
-    peak = -std::sqrt(p2 > 0 ? p2 : 0.0);
-    if (peak > a_s) peak = a_s;
-    if (peak > a_e) peak = a_e;
-    hold = 0;
-    if (peak < a_min) {
-      peak = a_min;  // (not above a_s or a_e on the limit: see the up-pulse)
-      const double on_limit = a_min - kOnLimit * (-a_min > 1 ? -a_min : 1);
-      if (peak > a_s && a_s >= on_limit) peak = a_s;
-      if (peak > a_e && a_e >= on_limit) peak = a_e;
-      hold = (dv + (2 * peak * peak - a_s * a_s - a_e * a_e) * half_ij) / peak;
-    }
-    out.t[0] = (a_s - peak) * ij;
-    out.t[1] = hold > 0 ? hold : 0;
-    out.t[2] = (a_e - peak) * ij;
-    out.jerk[0] = -j;
-    out.jerk[1] = 0;
-    out.jerk[2] = j;
+  // The down-pulse is the up-pulse of the mirrored problem (ALGORITHM.md §2): in
+  // the direction s of the pulse, accelerations s·a, the velocity change s·Δv, the
+  // limit A. Negation is exact, so this is bit for bit the two pulses written out
+  // apart, without the branch between them, which went either way from one
+  // problem to the next.
+  const bool up = dv >= ramp;
+  const double s = up ? 1.0 : -1.0;
+  const double A = up ? a_max : -a_min;
+  const double as = s * a_s, ae = s * a_e, dvs = s * dv;
+  // x > 0 ? x : 0 rather than std::fmax, a library call; both give 0 for NaN.
+  const double p2 = j * dvs + sq;
+  double peak = std::sqrt(p2 > 0 ? p2 : 0.0);
+  if (peak < as) peak = as;  // rounding at the ramp boundary
+  if (peak < ae) peak = ae;
+  double hold = 0;
+  if (peak > A) {
+    // Never below a start or end acceleration that lies on the limit within
+    // rounding: a peak an ulp under a_s gave t[0] = -2e-18, clamped to 0 later, and
+    // left a_s - a_max (4e-13, fuzzing) after the pulse, which a following cruise
+    // of 1000 s turned into a velocity-limit violation.
+    peak = A;
+    const double on_limit = A + kOnLimit * (A > 1 ? A : 1);
+    if (peak < as && as <= on_limit) peak = as;
+    if (peak < ae && ae <= on_limit) peak = ae;
+    hold = (dvs - (2 * peak * peak - as * as - ae * ae) * half_ij) / peak;
   }
+  out.t[0] = (peak - as) * ij;
+  out.t[1] = hold > 0 ? hold : 0;
+  out.t[2] = (peak - ae) * ij;
+  out.jerk[0] = s * j;
+  out.jerk[1] = 0;
+  out.jerk[2] = -s * j;
   out.duration = out.t[0] + out.t[1] + out.t[2];
   out.displacement = 0;
 }
