@@ -24,6 +24,22 @@ namespace softmotion::detail {
 
 namespace {
 
+// The state after the phases so far, integrated exactly as Profile::append will
+// integrate them (softmotion::integrate, which snaps an acceleration that is zero
+// within rounding to 0, a merged phase in one step). Every later phase is planned
+// from this state, and the solver plans the rest of the motion from the last one,
+// so it must be bit-identical to the profile's. Fuzzing found a brake that ended at
+// a = 0 up to an unsnapped residual, followed by a cruise of 1.2e6 s (the end
+// position 5e-6 off), and a hold of 15 s planned from a ramp's unsnapped end that
+// then left the profile's velocity 4.5e-10 beyond v_min.
+void settle(Brake& b) noexcept {
+  State s{0.0, b.v0, b.a0};
+  for (int i = 0; i < b.n; ++i) s = integrate(s, b.t[i], b.jerk[i]);
+  b.p = s.position;
+  b.v = s.velocity;
+  b.a = s.acceleration;
+}
+
 void push(Brake& b, double t, double jk) noexcept {
   // Once overflowed (n = kMax + 1) stay so: brake_high pushes up to three phases
   // in one step, and reading jerk[n - 1] then overran the array (UBSan, fuzzing:
@@ -39,10 +55,8 @@ void push(Brake& b, double t, double jk) noexcept {
     b.n = Brake::kMax + 1;  // overflow marker, rejected by the caller
     return;
   }
-  b.p += t * (b.v + t * (0.5 * b.a + t * (jk / 6.0)));
-  b.v += t * (b.a + t * (0.5 * jk));
-  b.a += t * jk;
   b.duration += t;
+  settle(b);
 }
 
 bool doomed_high(double v, double a, const Lim& l, const Tolerances& tol) noexcept {
@@ -68,45 +82,35 @@ void brake_high(Brake& b, const Lim& l, double s, BrakeKind kind) noexcept {
     }
   } else if (l.v_max - l.v_min >= l.a_min * l.a_min / (2 * j)) {
     push(b, (a - l.a_min) / j, -s * j);
-    const double v1 = c - l.a_min * l.a_min / (2 * j);
-    push(b, (v1 - l.v_max) / (-l.a_min), 0.0);
+    // The hold from the state the ramp really reached: from a = -2.3e5 at a jerk
+    // of 1e9 it ends 1.5e-11 off a_min, and a hold of 15 s planned for a_min exactly
+    // then ends 2.2e-10 beyond v_max, outside the admissible set (fuzzing).
+    const double v1 = s * b.v, a1 = s * b.a;
+    push(b, (v1 - l.v_max) / (-a1), 0.0);
     return;
   }
   // The corner (v_max, 0): asked for, or the only entry when the velocity range is
-  // narrower than a_min²/(2j).
+  // narrower than a_min²/(2j). Each later phase starts from the state the ramp
+  // before it really reached, as above.
   const double peak = -std::sqrt(j * (c - l.v_max));
   if (peak >= l.a_min) {
     push(b, (a - peak) / j, -s * j);
-    push(b, -peak / j, s * j);
+    push(b, -(s * b.a) / j, s * j);
   } else {
     push(b, (a - l.a_min) / j, -s * j);
-    push(b, (c - l.a_min * l.a_min / j - l.v_max) / (-l.a_min), 0.0);
-    push(b, -l.a_min / j, s * j);
+    const double v1 = s * b.v, a1 = s * b.a;
+    // v1 + a1 t_hold - a1²/(2j) = v_max: the hold, then the ramp back to a = 0.
+    push(b, (v1 - a1 * a1 / (2 * j) - l.v_max) / (-a1), 0.0);
+    push(b, -(s * b.a) / j, s * j);
   }
-}
-
-// The state after the brake, integrated exactly as Profile::append will integrate
-// the same phases (softmotion::integrate, which snaps an acceleration that is zero
-// within rounding to 0). The solver plans the rest of the motion from this state,
-// so it must be bit-identical to the profile's: push() keeps the unsnapped
-// residual (up to ~1e-10 after a ramp from 1e4) and integrates merged phases in
-// two steps. Fuzzing found a brake that ended at a = 0 up to that residual,
-// followed by a cruise of 1.2e6 s: the velocity difference it left, carried over
-// the cruise, put the end position 5e-6 off the target.
-void settle(Brake& b, double v0, double a0) noexcept {
-  State s{0.0, v0, a0};
-  for (int i = 0; i < b.n; ++i) s = integrate(s, b.t[i], b.jerk[i]);
-  b.p = s.position;
-  b.v = s.velocity;
-  b.a = s.acceleration;
 }
 
 }  // namespace
 
 bool compute_brake(double v0, double a0, const Lim& l, const Tolerances& tol, Brake& out, BrakeKind kind) noexcept {
   out = Brake{};
-  out.v = v0;
-  out.a = a0;
+  out.v0 = out.v = v0;
+  out.a0 = out.a = a0;
   if (in_admissible_set(v0, a0, l, tol)) return true;  // the common case: no brake
   const Lim mirrored = l.negated();
   for (int step = 0; step < 4; ++step) {
@@ -137,7 +141,6 @@ bool compute_brake(double v0, double a0, const Lim& l, const Tolerances& tol, Br
     }
   }
   if (out.n > Brake::kMax) return false;
-  settle(out, v0, a0);
   return in_admissible_set(out.v, out.a, l, tol);
 }
 

@@ -27,6 +27,7 @@ struct Brake {
   int n = 0;
   double duration = 0;
   double p = 0, v = 0, a = 0;  // state after the brake (p relative to the start)
+  double v0 = 0, a0 = 0;       // the start it brakes from
 };
 
 /// True when (v, a) lies in S (within the tolerances). Inline: every one-axis

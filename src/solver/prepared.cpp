@@ -111,28 +111,34 @@ bool beyond_supported_range(const Problem1& q, const State& start, double target
 
 bool beyond_supported_range_for_position(const Problem1& q, const State& start, double target_position,
                                          double brake_p, double brake_duration, double duration) noexcept {
-  // A position target also asks the start to turn within 1e4 (turning_distance); the
-  // velocity interface's answers are judged on their velocity, which that travel
-  // does not disturb.
+  // A position target also asks the start to turn, and to stop from the velocity
+  // it heads for, within 1e4 (start_travels_beyond). The velocity interface's
+  // answers are judged on their velocity, which that travel does not disturb.
   return beyond_supported_range(q, start, target_position, brake_p, brake_duration, duration) ||
-         turning_distance(start.velocity, start.acceleration, q.j) > 1e4;
+         start_travels_beyond(start.velocity, start.acceleration, q.j, q.a_max, q.a_min, 1e4);
 }
 
-double turning_distance(double v0, double a0, double jerk) noexcept {
-  // The start state's own momentum: with the jerk at its limit against it and no
-  // acceleration limit at all, v(t) = v0 + a0 t - J t²/2 (signs taken along the
-  // velocity the state heads for once its acceleration is gone, v0 + a0|a0|/(2J))
-  // turns at the later root t = (a0 + sqrt(a0² + 2 J v0)) / J, after covering
-  // v0 t + a0 t²/2 - J t³/6. A start at a = 1.2e6 against a jerk of 2e6 covers 2.5e5
-  // before it can turn, whatever its target and acceleration limits (fuzzing).
-  // (A bound, not an answer: rounding may pick either heading where the velocity
-  // ahead is 0, and both then cover about nothing.)
-  const double heading = 2 * jerk * v0 + a0 * std::fabs(a0) < 0 ? -1.0 : 1.0;
-  v0 *= heading;
-  a0 *= heading;
-  const double r = a0 * a0 + 2 * jerk * v0;
-  const double t = (a0 + std::sqrt(r > 0 ? r : 0.0)) * (1 / jerk);
-  return t * (v0 + t * (0.5 * a0 - jerk * t * (1.0 / 6)));
+bool start_travels_beyond(double v, double a, double j, double a_max, double a_min, double limit) noexcept {
+  // The start's own momentum, along the velocity it heads for once its
+  // acceleration is gone, c = v + a|a|/(2j) (signs flipped when c < 0):
+  //  * with the jerk at its limit against it and no acceleration limit at all,
+  //    v(t) = v + a t - j t²/2 turns at t = (a + sqrt(a² + 2 j v)) / j, after
+  //    covering v t + a t²/2 - j t³/6 (a start at a = 1.16e6 against a jerk of 2e6
+  //    covers 2.5e5, even with a_min = -1e6: fuzzing);
+  //  * and it passes through c, from which stopping at the acceleration limit takes
+  //    c²/(2 A) (from rest at a = -5.2e4 against a jerk of 1.4e6, c = -1000, and an
+  //    a_max of 1.08 takes 4.6e5: fuzzing).
+  // Both written with j·t and 2j·c, without a division. (Bounds, not answers:
+  // where c is about 0 rounding may pick either heading, and both cover nothing.)
+  const double twice_jc = 2 * j * v + a * std::fabs(a);
+  const double heading = twice_jc < 0 ? -1.0 : 1.0;
+  v *= heading;
+  a *= heading;
+  const double stop_accel = twice_jc < 0 ? a_max : -a_min;
+  const double r = a * a + 2 * j * v;
+  const double jt = a + std::sqrt(r > 0 ? r : 0.0);
+  const double turning_j2 = jt * (v * j + jt * (0.5 * a - jt * (1.0 / 6)));  // j² times the distance
+  return turning_j2 > limit * j * j || twice_jc * twice_jc > 8 * limit * stop_accel * j * j;
 }
 
 bool beyond_supported_range(const Prepared& pr, double duration) noexcept {

@@ -81,15 +81,18 @@ bool beyond_supported_range(const Prepared& pr, double duration) noexcept;
 /// `brake_p` and duration `brake_duration` [s]), for the velocity interface.
 bool beyond_supported_range(const Problem1& q, const State& start, double target_position, double brake_p,
                             double brake_duration, double duration) noexcept;
-/// The same for a position target: also true when the start cannot turn within 1e4
-/// (turning_distance).
+/// The same for a position target: also true when the start itself must travel
+/// more than 1e4 (start_travels_beyond).
 bool beyond_supported_range_for_position(const Problem1& q, const State& start, double target_position,
                                          double brake_p, double brake_duration, double duration) noexcept;
 
-/// How far a start of velocity `v0` and acceleration `a0` travels before it can
-/// turn, with its jerk at `jerk` against it and no acceleration limit: a lower
-/// bound on what any motion from it covers (the supported range asks ≤ 1e4).
-double turning_distance(double v0, double a0, double jerk) noexcept;
+/// True when a start of velocity `v` and acceleration `a` [with jerk limit `j` and
+/// acceleration limits `a_max`, `a_min`] must travel more than `limit` whatever
+/// its target: to turn, with the jerk at its limit against it and no acceleration
+/// limit, or to stop at the acceleration limit from the velocity it heads for,
+/// v + a|a|/(2j). Lower bounds on what any motion from it covers (the supported
+/// range asks ≤ 1e4).
+bool start_travels_beyond(double v, double a, double j, double a_max, double a_min, double limit) noexcept;
 
 /// The code for a start that compute_brake could not bring into the admissible set
 /// (the limits of q, the failed brake b): ErrorOutOfRange beyond the supported

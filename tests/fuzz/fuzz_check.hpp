@@ -123,7 +123,8 @@ inline Travel travel(const Profile& prof) noexcept {
 /// limits in [1e-3, 1e6] (jerk up to 1e9; min_velocity may be 0), positions up to
 /// 1e6, displacements up to 1e4, durations up to 1e4 s, braking distances of the
 /// start and target velocities up to 1e4, the distance the start covers before it
-/// can turn at the jerk limit up to 1e4; a start within the limits or outside
+/// can turn at the jerk limit, and the braking distance of the velocity it heads
+/// for, up to 1e4; a start within the limits or outside
 /// them by at most three times the larger limit's magnitude, targets within 1e6.
 /// The same bounds as the solver's own (src/solver/prepared.cpp), written out
 /// independently.
@@ -143,7 +144,11 @@ inline bool in_supported_range(const AxisProblem& p, double duration, bool check
   const long double heading = v + a * std::fabs(a) / (2 * J) >= 0 ? 1 : -1;
   const long double turn = (heading * a + std::sqrt(a * a + 2 * J * heading * v)) / J;  // v(turn) = 0
   const long double turning = heading * v * turn + heading * a * turn * turn / 2 - J * turn * turn * turn / 6;
-  return stop + start <= 1e4 && turning <= 1e4L && within(l.max_velocity, 1e-3, 1e6) && (l.min_velocity == 0 || within(l.min_velocity, 1e-3, 1e6)) &&
+  // And from the velocity it heads for, once its acceleration is gone, it must
+  // still stop at the acceleration limit.
+  const long double c = v + a * std::fabs(a) / (2 * J);
+  const long double stop_c = c * c / (2 * (c > 0 ? -l.min_acceleration : l.max_acceleration));
+  return stop + start <= 1e4 && turning <= 1e4L && stop_c <= 1e4L && within(l.max_velocity, 1e-3, 1e6) && (l.min_velocity == 0 || within(l.min_velocity, 1e-3, 1e6)) &&
          within(l.max_acceleration, 1e-3, 1e6) && within(l.min_acceleration, 1e-3, 1e6) &&
          within(l.max_jerk, 1e-3, 1e9) && (!check_position || std::fabs(p.target.position - s.position) <= 1e4) &&
          std::fabs(s.position) <= 1e6 && (!check_position || std::fabs(p.target.position) <= 1e6) &&

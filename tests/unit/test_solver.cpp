@@ -254,6 +254,23 @@ TEST(SolverTest, StartDoomedToOvershootBrakesFirst) {
   EXPECT_TRUE(ProfileIsValid(prof, p));
 }
 
+TEST(SolverTest, ABrakeHoldIsPlannedFromTheStateItsRampReallyReached) {
+  // Fuzzing: above v_max and decelerating at 2.3e5 against a jerk of 1e9, the start
+  // dives to v = -25.9 and must hold a_max = 1.57 for 15 s to climb back to v_min.
+  // The ramp up to a_max ends 1.5e-11 off it (cancellation at a jerk of 1e9), and a
+  // hold planned for a_max exactly ended 2.2e-10 beyond v_min, outside the
+  // admissible set: the brake failed and the solver answered error_no_solution.
+  const AxisProblem p{{0.0045726327586733569, 1.5892462980480975, -234270.56044940162},
+                      {0.0045726327586733569, 0, 0},
+                      {1.5848931924611134, -1.5785577381640246, 1.5707016154117341, -1000000, 1000000000}};
+  Profile prof;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, prof), Result::Finished);
+  EXPECT_TRUE(ProfileIsValid(prof, p));
+  ASSERT_EQ(solve_min_time(p, prof, &ds), Result::Finished);
+  EXPECT_TRUE(ProfileIsValid(prof, p));
+}
+
 TEST(SolverTest, ForwardOnlyAxisCannotReachBehindItsStoppingDistance) {
   AxisLimits conveyor{1.0, 0.0, 1.0, -1.0, 1.0};
   Profile prof;
