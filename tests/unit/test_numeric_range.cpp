@@ -200,33 +200,32 @@ TEST(NumericRangeTest, BeyondTheRangeEveryInputGetsAClearCode) {
   EXPECT_TRUE(detail::beyond_supported_range(AxisProblem{{0, 0, 25}, {0, 0, 0}, slow}, 0));    // covers 10417
   EXPECT_TRUE(detail::beyond_supported_range(AxisProblem{{0, 0, -25}, {0, 0, 0}, slow}, 0));   // the same backwards
   EXPECT_FALSE(detail::beyond_supported_range(AxisProblem{{0, -10, 24}, {0, 0, 0}, slow}, 0)); // heading back first
-  // And a start whose velocity, once its acceleration is gone, takes more than 1e4
-  // to stop at the acceleration limit (fuzzing): from rest at a = -5.2e4 against a
-  // jerk of 1.4e6 it heads for v = -1000, which a_max = 1.08 stops over 4.6e5.
-  const AxisProblem heading{{0, 0, -52430.616028775024},
-                            {-1.0069102649404451, 0, 0},
-                            {567.71632159231831, -999.96486542088076, 1.0815787272499298, -1000000,
-                             1374533.0422183438}};
-  EXPECT_TRUE(detail::beyond_supported_range(heading, 0));
-  const Result rh = solve_min_time(heading, prof);
-  EXPECT_TRUE(rh == Result::ErrorOutOfRange || (rh == Result::Finished && ProfileIsValid(prof, heading)))
-      << to_string(rh);
-  EXPECT_FALSE(detail::beyond_supported_range(AxisProblem{{0, 0, -1}, {0, 0, 0}, slow}, 0));  // heads for -0.5
+  // Beyond the range: a valid profile or ErrorOutOfRange, never a wrong answer.
+  auto refused_or_valid = [&prof](const AxisProblem& p) {
+    const Result r = solve_min_time(p, prof);
+    EXPECT_TRUE(r == Result::ErrorOutOfRange || (r == Result::Finished && ProfileIsValid(prof, p))) << to_string(r);
+  };
   const AxisProblem momentum{{0, -1.0000000000000001e-15, 1161396.6007815965},
                              {-0.25435027516071085, 0.26051572131065631, -1.0000000000000001e-15},
                              {0.56532774159251198, -331466.36054791766, 3.5236288563323668, -1000000,
                               2034659.0557144254}};
   EXPECT_TRUE(detail::beyond_supported_range(momentum, 0));
-  const Result rm = solve_min_time(momentum, prof);
-  EXPECT_TRUE(rm == Result::ErrorOutOfRange || (rm == Result::Finished && ProfileIsValid(prof, momentum)))
-      << to_string(rm);
+  refused_or_valid(momentum);
+  // And a start whose velocity, once its acceleration is gone, takes more than 1e4
+  // to stop at the acceleration limit (fuzzing): from rest at a = -5.2e4 against a
+  // jerk of 1.4e6 it heads for v = -1000, which a_max = 1.08 stops over 4.6e5.
+  EXPECT_FALSE(detail::beyond_supported_range(AxisProblem{{0, 0, -1}, {0, 0, 0}, slow}, 0));  // heads for -0.5
+  const AxisProblem heading{{0, 0, -52430.616028775024},
+                            {-1.0069102649404451, 0, 0},
+                            {567.71632159231831, -999.96486542088076, 1.0815787272499298, -1000000,
+                             1374533.0422183438}};
+  EXPECT_TRUE(detail::beyond_supported_range(heading, 0));
+  refused_or_valid(heading);
   // A motion of 2e12 s (stopping from -9.4e5 at 0.25): refused, not answered wrongly.
-  const AxisProblem far{{-0.078026259426228595, -938992.08468538302, -0.089166425972412422},
-                        {-0.84569854180483994, 0, 0},
-                        {1.0068041365642, -963983.45730335242, 0.25029004694830398, -0.25029004694830387,
-                         0.25073013289501128}};
-  const Result r = solve_min_time(far, prof);
-  EXPECT_TRUE(r == Result::ErrorOutOfRange || (r == Result::Finished && ProfileIsValid(prof, far))) << to_string(r);
+  refused_or_valid(AxisProblem{{-0.078026259426228595, -938992.08468538302, -0.089166425972412422},
+                               {-0.84569854180483994, 0, 0},
+                               {1.0068041365642, -963983.45730335242, 0.25029004694830398, -0.25029004694830387,
+                                0.25073013289501128}});
   // Durations: requested beyond kMaxDuration.
   EXPECT_EQ(solve_for_duration(AxisProblem{{0, 0, 0}, {1, 0, 0}, l}, up(tolerance::kMaxDuration), prof),
             Result::ErrorInvalidDuration);
