@@ -107,10 +107,16 @@ State integrate_independently(const Profile& profile) {
         if (!e.empty()) return fail(e);
       }
     }
-    // Profile::at_time must agree with the independent integration mid-phase.
+    // Profile::at_time must agree with the independent integration mid-phase, at
+    // the instant the double time asked for really is: t0 + mid rounds by half an
+    // ulp of t0 (4.5e-13 s at 6300 s), which at a jerk of 1e9, 1e-5 s into a ramp,
+    // moves the velocity by 5e-9 (fuzzing).
     const long double mid = ph.duration / 2;
     const LState m = step(s, mid, ph.jerk);
-    const Sample smp = profile.at_time(t0 + static_cast<double>(mid));
+    const double t_query = t0 + static_cast<double>(mid);
+    const long double asked = std::fmin(static_cast<long double>(t_query) - t0, static_cast<long double>(ph.duration));
+    const LState mq = step(s, asked, ph.jerk);
+    const Sample smp = profile.at_time(t_query);
     // Rounding of the library's double accumulation grows with the path length.
     path += static_cast<double>((fabsl(s.v) + fabsl(m.v)) * mid);
     const double pscale = std::fabs(static_cast<double>(m.p)) + std::fabs(problem.target.position) + 1 + 1e-3 * path;
@@ -120,9 +126,9 @@ State integrate_independently(const Profile& profile) {
     const double accel_p = std::fmax(0.0, 0.5 * (tm * tm * accel_s0 - 2 * tm * accel_s1 + accel_s2));
     const double drift =
         tolerance::kTravelRelative * (velocity_drift + velocity_travel * static_cast<double>(mid) + accel_p);
-    if (std::fabs(smp.position - static_cast<double>(m.p)) > 1e-9 * pscale + drift ||
-        std::fabs(smp.velocity - static_cast<double>(m.v)) >
-            1e-9 * (vs + std::fabs(static_cast<double>(m.v))) + tolerance::kTravelRelative * accel_v) {
+    if (std::fabs(smp.position - static_cast<double>(mq.p)) > 1e-9 * pscale + drift ||
+        std::fabs(smp.velocity - static_cast<double>(mq.v)) >
+            1e-9 * (vs + std::fabs(static_cast<double>(mq.v))) + tolerance::kTravelRelative * accel_v) {
       return fail("Profile::at_time disagrees with the integration in phase " + std::to_string(i));
     }
     const LState e = step(s, ph.duration, ph.jerk);
