@@ -43,9 +43,14 @@ void position_interface(const AxisProblem& p) {
   }
   // Beyond the supported range the contract is a valid profile or a clear code:
   // the enumeration (with the set) and the closed form (without) may each give
-  // either, and time-optimality is not promised out there.
+  // either, and time-optimality is not promised out there. A forward-only axis's
+  // target a hair behind it is such a case: with v_max = 1e12 the velocity
+  // tolerance is 1 m/s, within which a profile may step back 1e-6 (fuzzing).
   const bool in_range = in_supported_range(p, std::fmax(with_set.duration(), alone.duration()));
-  if (!in_range && r != r0 && (r == Result::ErrorOutOfRange || r0 == Result::ErrorOutOfRange)) {
+  auto clear_code = [&p](Result x) {
+    return x == Result::ErrorOutOfRange || (x == Result::ErrorPositionUnreachable && p.limits.min_velocity == 0);
+  };
+  if (!in_range && r != r0 && (clear_code(r) || clear_code(r0))) {
     if (r == Result::Finished) {
       const std::string e = profile_problem(with_set, p);
       if (!e.empty()) finding("profile (with duration set): " + e, in);
@@ -114,10 +119,17 @@ void velocity_interface(const AxisProblem& p0) {
                                                                        : prof.end_state().position) -
                        p.current.position;
   // The displacement is a difference of everything travelled (rounding kTravelRelative
-  // of the path, and of the velocity change times the duration: reference.cpp).
+  // of the path, of the velocity change times the duration, and of every jerk ramp's
+  // acceleration change times half the duration's square: reference.cpp and
+  // docs/reliability.md). The last term is the one the long-double reading needs: a
+  // ramp from a = 158 to a_min = -1.05e-3 leaves 2.5e-14 of acceleration rounding in
+  // the stored states, which a hold of 1508 s turns into 2.8e-8 of position.
   const Travel tr = travel(prof);
+  double accel_change = 0;
+  for (int k = 0; k < prof.phase_count(); ++k) accel_change += std::fabs(prof.phase(k).jerk) * prof.phase(k).duration;
+  const double T = prof.duration();
   const double tol = tolerance::scaled(tolerance::kPosition, std::fabs(p.current.position) + std::fabs(L)) +
-                     tolerance::kTravelRelative * (tr.path + tr.velocity * prof.duration());
+                     tolerance::kTravelRelative * (tr.path + tr.velocity * T + 0.5 * accel_change * T * T);
   if (!std::isfinite(L) || std::fabs(moved - L) > tol) {
     finding("critical_length = " + number(L) + " but the profile moves " + number(moved), in);
   }
