@@ -12,6 +12,7 @@
 #include "brake.hpp"
 #include "families.hpp"
 #include "lone_axis.hpp"
+#include "profile_writer.hpp"
 #include "rest_to_rest.hpp"
 #include "softmotion/solver/solver.hpp"
 #include "validate_internal.hpp"
@@ -20,6 +21,28 @@
 namespace softmotion::detail {
 
 namespace {
+
+/// Profile::append of the pulse's phases, whose jerks are +j, 0 and -j (or the
+/// mirror): the same integrate() arithmetic, with j/6 divided once instead of once
+/// per phase (negation is exact, so -(j/6) = (-j)/6), bit for bit the same states.
+inline void write_pulse(const State& start, const Pulse& pulse, double j, Profile& profile) noexcept {
+  profile.reset(start);
+  const double j6 = j / 6.0, j2 = 0.5 * j;
+  State s = start;
+  double t = 0;
+  int n = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double d = pulse.t[i];
+    if (!(d > 0.0)) continue;
+    const double jk = pulse.jerk[i];
+    const double jk6 = jk > 0 ? j6 : jk < 0 ? -j6 : 0.0, jk2 = jk > 0 ? j2 : jk < 0 ? -j2 : 0.0;
+    s = State{s.position + d * (s.velocity + d * (0.5 * s.acceleration + d * jk6)),
+              s.velocity + d * (s.acceleration + d * jk2), accumulate_acceleration(s.acceleration, d, jk)};
+    t += d;
+    n = ProfileWriter::put(profile, n, d, jk, s, t);
+  }
+  ProfileWriter::set_count(profile, n);
+}
 
 /// The time-optimal velocity-interface profile of a validated problem whose limits
 /// lie inside the supported range (limits_in_supported_range) and whose start lies
@@ -34,8 +57,7 @@ inline Result velocity_from_inside(const State& current, double vf, double af, c
   Pulse pulse;
   velocity_pulse_shape(current.acceleration, current.velocity, af, vf, L.max_acceleration, L.min_acceleration,
                        L.max_jerk, pulse);
-  profile.reset(current);
-  profile.append(pulse.t, pulse.jerk, 3);
+  write_pulse(current, pulse, L.max_jerk, profile);
   // Of beyond_supported_range's terms only these can be true here: the limits are
   // inside the supported range, the start inside the limits, there is no brake,
   // and the target position is the start's.
