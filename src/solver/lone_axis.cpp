@@ -61,8 +61,13 @@ inline Result velocity_from_inside(const State& current, double vf, double af, c
   // Of beyond_supported_range's terms only these can be true here: the limits are
   // inside the supported range, the start inside the limits, there is no brake,
   // and the target position is the start's.
-  if (profile.duration() <= 1e4 &&
-      braking_travel(current.velocity, vf, L.max_acceleration, L.min_acceleration) <= 1e4 &&
+  // braking_travel <= 1e4 is v0²/(2 A0) + vf²/(2 Af) <= 1e4, here multiplied out to
+  // spare its two divisions; the margin of 1e-12 keeps this side of the bound
+  // whatever the rounding, so the lane never skips a check the general path makes.
+  const double v0 = current.velocity;
+  const double stop0 = v0 > 0 ? -L.min_acceleration : L.max_acceleration;
+  const double startf = vf > 0 ? L.max_acceleration : -L.min_acceleration;
+  if (profile.duration() <= 1e4 && v0 * v0 * startf + vf * vf * stop0 <= (2e4 * (1 - 1e-12)) * stop0 * startf &&
       std::fabs(current.position) <= 1e6) {
     return Result::Finished;
   }
