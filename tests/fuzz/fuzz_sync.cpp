@@ -16,6 +16,13 @@
 //    of the duration sets, or the smallest common multiple of the control period);
 //    a phase-synchronised one stays on the line and lasts the line's next feasible
 //    duration; norm limits hold at dense samples after the brake.
+//  * beyond the supported range (in_supported_range, fuzz_check.hpp: some axis's
+//    problem, or the line's, or a motion longer than 1e4 s) its contract instead of
+//    in-range precision (docs/reliability.md "Beyond it"): the line and the norm
+//    limits hold within the rounding the axes' stored states carry
+//    (carried_rounding), and an axis's reported optimum may be either of the
+//    one-axis solver's (with or without the duration set), as fuzz_step1 allows.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -204,6 +211,69 @@ bool norm_limits_explain(const Input<N>& in) {
   return false;
 }
 
+/// How far the stored double states of an axis profile may lie from its exact
+/// motion at time t: the rounding the reference checker carries on
+/// (tests/support/reference.cpp, docs/reliability.md "Tolerances and how they
+/// scale"). kTravelRelative times: in the position, the distance travelled by t,
+/// the velocity change travelled times the time it is carried, and every
+/// acceleration change |j| d times half the square of the time since it ended; in
+/// the velocity, the velocity change travelled and every acceleration change times
+/// the time since; in the acceleration, the acceleration changes. The start velocity
+/// and acceleration count as changes at t = 0: a phase-synchronised axis starts at
+/// its own input values, which are u_i times the line's only within their rounding.
+struct Carried {
+  double position = 0, velocity = 0, acceleration = 0;
+};
+inline Carried carried_rounding(const Profile& prof, double t) noexcept {
+  const State& s0 = prof.start_state();
+  const double a0 = std::fabs(s0.acceleration);
+  double path = 0, vtravel = std::fabs(s0.velocity), vdrift = 0;
+  double accel_v = a0 * t, accel_p = 0.5 * a0 * t * t, accel = a0;
+  double t0 = 0;
+  for (int k = 0; k < prof.phase_count() && t0 < t; ++k) {
+    const Phase ph = prof.phase(k);
+    const State& s = prof.phase_start_state(k);
+    const double d = std::fmin(ph.duration, t - t0);
+    const Sample e = integrate_sample(s, d, ph.jerk);
+    path += std::fmax(std::fabs(e.position - s.position), 0.5 * (std::fabs(s.velocity) + std::fabs(e.velocity)) * d);
+    vdrift += vtravel * d;
+    vtravel += std::fmax(std::fabs(e.velocity - s.velocity), 0.5 * (std::fabs(s.acceleration) + std::fabs(e.acceleration)) * d);
+    t0 += d;
+    const double da = std::fabs(ph.jerk) * d;
+    accel += da;
+    accel_v += da * (t - t0);
+    accel_p += 0.5 * da * (t - t0) * (t - t0);
+  }
+  const double k = tolerance::kTravelRelative;
+  return Carried{k * (path + vdrift + accel_p), k * (vtravel + accel_v), k * accel};
+}
+
+/// The norm over the axes of their carried rounding at t (the error vector's norm
+/// is at most that).
+template <int N>
+Carried carried_rounding(const Trajectory<N>& t, int axes, double at) noexcept {
+  Carried sum;
+  for (int i = 0; i < axes; ++i) {
+    const Carried c = carried_rounding(t.profile(i), at);
+    sum.position += c.position * c.position;
+    sum.velocity += c.velocity * c.velocity;
+    sum.acceleration += c.acceleration * c.acceleration;
+  }
+  return Carried{std::sqrt(sum.position), std::sqrt(sum.velocity), std::sqrt(sum.acceleration)};
+}
+
+/// A phase-synchronised motion lies beyond the supported range when the line's
+/// problem or any axis's does (docs/reliability.md; the same bounds as the one-axis
+/// harnesses, in_supported_range).
+template <int N>
+bool phase_beyond_range(const Input<N>& in, const detail::LineProblem<N>& lp, double T) {
+  if (!in_supported_range(lp.line, T)) return true;
+  for (int i = 0; i < in.axes(); ++i) {
+    if (!in_supported_range(detail::axis_problem(in, i), T)) return true;
+  }
+  return false;
+}
+
 template <int N>
 void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& what) {
   const ::testing::AssertionResult valid = testing::all_axes_valid(in, t, 16);
@@ -225,15 +295,34 @@ void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& 
   Vector<N> p = Vector<N>::Zero(n), v = p, a = p, j = p;
   const double scale = 1 + in.current_position.norm() + (in.target_position - in.current_position).norm() +
                        (in.current_velocity.norm() + in.target_velocity.norm()) * T;
+  // Inside the supported range the axes stay on the line within 1e-9 of the
+  // motion's scale. Beyond it the contract is a valid profile as the stored states
+  // give it (docs/reliability.md "Beyond it"): each axis's states carry their own
+  // rounding, which grows with ε·|Δa|·T² (an acceleration of 2.8e3 braked, then
+  // 7e5 s: 0.03 off the line at a scale of 10), so the line holds within the sum
+  // of the axes' carried rounding as well (the off-line part of the error vector is
+  // at most its norm).
+  const bool beyond = phase_beyond_range(in, lp, T);
   for (int k = 0; k <= 256; ++k) {
-    t.at_time(T * k / 256.0, p, v, a, j);
+    const double tk = T * k / 256.0;
+    t.at_time(tk, p, v, a, j);
     const Vector<N> d = p - in.current_position;
-    if ((d - d.dot(lp.u) * lp.u).norm() > 1e-9 * scale) finding("phase: off the line at t = " + number(T * k / 256.0), what);
+    const double carried = beyond ? carried_rounding(t, n, tk).position : 0.0;
+    const double off = (d - d.dot(lp.u) * lp.u).norm();
+    if (off > 1e-9 * scale + carried) {
+      finding("phase: off the line at t = " + number(tk) + " by " + number(off) + " (tolerance " +
+                  number(1e-9 * scale + carried) + (beyond ? ", beyond the supported range)" : ")"),
+              what);
+    }
   }
 }
 
+/// Norm limits at dense samples after the brake, within 1e-9 relative; `beyond`
+/// (the motion lies beyond the supported range): also within the axes' carried
+/// rounding of the velocity and acceleration (carried_rounding), as the one-axis
+/// harnesses allow it beyond the range (own_arithmetic_problem).
 template <int N>
-void check_norms(const Input<N>& in, const Trajectory<N>& t, const std::string& what) {
+void check_norms(const Input<N>& in, const Trajectory<N>& t, const std::string& what, bool beyond) {
   const NormLimits& nl = *in.norm_limits;
   double after_brake = 0;
   for (int i = 0; i < in.axes(); ++i) after_brake = std::fmax(after_brake, t.profile(i).brake_duration());
@@ -244,7 +333,9 @@ void check_norms(const Input<N>& in, const Trajectory<N>& t, const std::string& 
     const double tk = after_brake + (T - after_brake) * k / 512.0;
     t.at_time(tk, p, v, a, j);
     const double tol = 1e-9;
-    if (v.norm() > nl.max_velocity * (1 + tol) + tolerance::kLimit || a.norm() > nl.max_acceleration * (1 + tol) + tolerance::kLimit ||
+    const Carried c = beyond ? carried_rounding(t, n, tk) : Carried{};
+    if (v.norm() > nl.max_velocity * (1 + tol) + tolerance::kLimit + c.velocity ||
+        a.norm() > nl.max_acceleration * (1 + tol) + tolerance::kLimit + c.acceleration ||
         j.norm() > nl.max_jerk * (1 + tol)) {
       finding("norm limits exceeded at t = " + number(tk) + ": |v| " + number(v.norm()) + ", |a| " + number(a.norm()) +
                   ", |j| " + number(j.norm()),
@@ -300,16 +391,30 @@ void run(Bytes& b, const Options& o, int n) {
     if (t.synchronization() == Synchronization::Phase) {
       if (in.synchronization != Synchronization::Phase) finding("phase applied but not requested", what);
       check_phase(in, t, what);
-      if (in.norm_limits) check_norms(in, t, what);
+      detail::LineProblem<N> lp;
+      if (in.norm_limits) check_norms(in, t, what, !detail::make_line<N>(in, lp) || phase_beyond_range(in, lp, t.duration()));
       return;
     }
     if (t.synchronization() != (in.synchronization == Synchronization::Phase ? Synchronization::Time : in.synchronization)) {
       finding("synchronization() reports " + std::to_string(static_cast<int>(t.synchronization())), what);
     }
   }
-  const testing::SyncVerdict verdict = testing::check_sync_case(in, t, r, details, 16);
+  // The one-axis harnesses' supported range (fuzz_check.hpp) tells the checker
+  // where in-range precision is owed.
+  auto beyond = [](const AxisProblem& p, double duration, bool check_position) {
+    return !in_supported_range(p, duration, check_position);
+  };
+  const testing::SyncVerdict verdict = testing::check_sync_case(in, t, r, details, 16, beyond);
   if (verdict.kind == testing::SyncVerdict::Failure) finding(verdict.why, what);
-  if (r == Result::Finished && in.norm_limits && t.norm_limits_per_axis()) check_norms(in, t, what);
+  if (r == Result::Finished && in.norm_limits && t.norm_limits_per_axis()) {
+    bool beyond_norms = false;
+    for (int i = 0; i < in.axes(); ++i) {
+      AxisProblem ap = detail::axis_problem(in, i);
+      detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
+      beyond_norms = beyond_norms || beyond(ap, t.profile(i).duration(), in.interface_of(i) == ControlInterface::Position);
+    }
+    check_norms(in, t, what, beyond_norms);
+  }
 }
 
 }  // namespace

@@ -126,10 +126,32 @@ struct SyncVerdict {
   std::string why;                   ///< for a Failure
 };
 
+/// Whether a one-axis problem, with an answer lasting `duration`, lies beyond the
+/// supported range of docs/reliability.md (the fuzz harnesses pass theirs,
+/// tests/fuzz/fuzz_check.hpp in_supported_range; `check_position` false for a
+/// velocity-interface axis).
+using BeyondRange = bool (*)(const AxisProblem& problem, double duration, bool check_position);
+
+/// The optimum of axis i without the duration set (the call calculate() makes when
+/// it needs no set), NaN when it fails.
+template <int N>
+double optimum_without_set(const Input<N>& in, int i, bool norm_per_axis) {
+  AxisProblem ap = axis_of(in, i);
+  if (norm_per_axis && in.norm_limits) detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
+  Profile prof;
+  const Result r = in.interface_of(i) == ControlInterface::Velocity
+                       ? solve_velocity(ap.current, ap.target.velocity, ap.target.acceleration, ap.limits, prof)
+                       : solve_min_time(ap, prof);
+  return r == Result::Finished ? prof.duration() : std::numeric_limits<double>::quiet_NaN();
+}
+
 /// Check the answer `r`, `t` of `calculate(in, t)` against the independent references.
+/// `beyond_range` (optional): axes beyond the supported range are held to its
+/// contract there (docs/reliability.md "Beyond it"), not to in-range precision —
+/// without it every axis is held to in-range precision.
 template <int N>
 SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r, const Validation& details,
-                            int samples_per_phase = 8) {
+                            int samples_per_phase = 8, BeyondRange beyond_range = nullptr) {
   SyncVerdict v;
   const int axes = in.axes();
   const bool discrete = in.duration_discretization == DurationDiscretization::Discrete;
@@ -171,8 +193,20 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   for (int i = 0; i < axes; ++i) {
     const DurationSet& got = t.duration_set(i);
     const DurationSet& ref = sets[static_cast<std::size_t>(i)];
-    if (t.synchronization() != Synchronization::Phase && std::fabs(got.t_min - ref.t_min) > 1e-12 * (1 + ref.t_min)) {
-      return fail("axis " + std::to_string(i) + ": independent_min_duration differs from the one-axis solver's");
+    auto same_optimum = [](double a, double b) { return std::fabs(a - b) <= 1e-12 * (1 + b); };
+    if (t.synchronization() != Synchronization::Phase && !same_optimum(got.t_min, ref.t_min)) {
+      // Beyond the supported range time-optimality is not promised, and the one-axis
+      // solver's optima with and without the duration set may differ (fuzz_step1
+      // compares them only inside the range: a start at -2.6e5 against an
+      // acceleration limit of 0.96, 6.8e5 s, with 1.4e-11 between them). There the
+      // optimum calculate() reports must be one of the two.
+      AxisProblem ap = axis_of(in, i);
+      if (norm_per_axis && in.norm_limits) detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
+      const bool position = in.interface_of(i) == ControlInterface::Position;
+      const bool beyond = beyond_range && beyond_range(ap, std::fmax(got.t_min, ref.t_min), position);
+      if (!beyond || !same_optimum(got.t_min, optimum_without_set(in, i, norm_per_axis))) {
+        return fail("axis " + std::to_string(i) + ": independent_min_duration differs from the one-axis solver's");
+      }
     }
     // A set the calculation reports must be the one-axis solver's (blocked intervals included).
     if (t.synchronization() != Synchronization::Phase && t.has_duration_set(i)) {

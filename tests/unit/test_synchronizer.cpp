@@ -72,6 +72,62 @@ TEST(SynchronizerTest, BlockedIntervalsPushTheCommonDurationLater) {
   EXPECT_NEAR(t.duration_set(0).blocked[0].hi, 5.0 / 3.0, 1e-9);
 }
 
+TEST(SynchronizerTest, AMovingStartAtItsRestingTargetIsBlockedAfterItsHold) {
+  // X is at its target (p = 3) and moving at 7.07e-4, within the velocity tolerance
+  // (1e-8 of 3.2e5): its optimum holds that state for 0 s. The hold drifts off the
+  // target after 4.2e-5 s, and braking and coming back takes 0.0275 s: X's set is
+  // [0, 4.2e-5] and [0.0275, inf) (fuzz_sync). Its target is at rest, yet it cannot
+  // wait there. Y, rest to rest, needs 0.00986 s, inside X's gap: the common
+  // duration is the gap's end. calculate() took X's set for [0, inf), chose 0.00986 s
+  // and answered ErrorNoSolution when step 2 refused it.
+  Input<2> in;
+  in.current_position << 3, 0;
+  in.current_velocity << 0.00070710678118654719, 0;
+  in.target_position << 3, 3e-5;
+  in.max_velocity << 320540.08882605931, 10;
+  in.max_acceleration << 320540.08882605931, 10;
+  in.max_jerk << 15.865646392109774, 1000;
+  Profile own;
+  DurationSet x_set;
+  ASSERT_EQ(solve_min_time(detail::axis_problem(in, 0), own, &x_set), Result::Finished);
+  EXPECT_EQ(x_set.t_min, 0.0);
+  ASSERT_EQ(x_set.n_blocked, 1);
+  EXPECT_NEAR(x_set.blocked[0].lo, 4.24e-5, 1e-7);
+  EXPECT_NEAR(x_set.blocked[0].hi, 0.02748, 1e-5);
+  for (Synchronization s : {Synchronization::Time, Synchronization::Phase}) {
+    for (DurationSets sets : {DurationSets::AsNeeded, DurationSets::All}) {
+      in.synchronization = s;
+      in.duration_sets = sets;
+      Trajectory<2> t;
+      Validation v;
+      ASSERT_EQ(calculate(in, t, &v), Result::Finished) << describe(v);
+      EXPECT_NEAR(t.independent_min_durations()[1], 0.00986, 1e-5);
+      EXPECT_EQ(t.duration(), x_set.blocked[0].hi);
+      EXPECT_EQ(t.profile(0).duration(), x_set.blocked[0].hi);
+      EXPECT_TRUE(testing::ProfileIsValid(t.profile(0), detail::axis_problem(in, 0)));
+      // The set reported for X is its set: computed (with All, or once T was refused).
+      ASSERT_EQ(t.duration_set(0).n_blocked, 1);
+      EXPECT_EQ(t.has_duration_set(0), sets == DurationSets::All);
+      EXPECT_EQ(t.duration_set(0).blocked[0].hi, x_set.blocked[0].hi);
+    }
+  }
+  // Without synchronisation, a minimum duration inside the gap stretches X past it.
+  in.synchronization = Synchronization::None;
+  in.duration_sets = DurationSets::AsNeeded;
+  in.minimum_duration = 0.01;
+  Trajectory<2> t;
+  ASSERT_EQ(calculate(in, t), Result::Finished);
+  EXPECT_EQ(t.profile(0).duration(), x_set.blocked[0].hi);
+  EXPECT_NEAR(t.profile(1).duration(), 0.01, 1e-12);
+  // Alone, X keeps its hold, and its set is not claimed to be known.
+  Input<1> lone;
+  testing::set_axis(lone, 0, detail::axis_problem(in, 0));
+  Trajectory<1> t1;
+  ASSERT_EQ(calculate(lone, t1), Result::Finished);
+  EXPECT_EQ(t1.duration(), 0.0);
+  EXPECT_FALSE(t1.has_duration_set(0));
+}
+
 TEST(SynchronizerTest, DurationSetsAreComputedWhenNeededOrWhenAskedFor) {
   // X of the paper's §IV-C transition (optimum 0.833 s, blocked (1.051, 5/3)); Y a
   // move whose optimum (0.852 s) is longer, so step 2 tries X first (most stretched

@@ -68,6 +68,21 @@ inline double next_multiple(double T, double dt) noexcept {
   return (k > 0 ? k : 0.0) * dt;
 }
 
+/// Whether the duration set of a motion from its optimum `t_opt` on is [t_opt, inf)
+/// without computing it: true when the motion starts at rest (it can wait there
+/// first), or ends at rest after an optimum that moves (it can wait at the target).
+/// Not for an optimum of zero length that ends at rest only within the tolerances
+/// (a start moving at 4.3e-4 at its target, where the velocity tolerance is 9e-3):
+/// that hold drifts off the target (by 1e-4 after 0.24 s at p = 1e4), and until a
+/// motion that brakes and comes back fits (0.58 s) no duration is feasible — the
+/// one-axis set's blocked interval (fill_duration_set), which calculate() had
+/// replaced by [0, inf) and then refused with ErrorNoSolution the common duration
+/// it had chosen inside it (fuzz_sync).
+inline bool resting_set_is_known(const AxisProblem& ap, double t_opt) noexcept {
+  return (ap.current.velocity == 0 && ap.current.acceleration == 0) ||
+         (ap.target.velocity == 0 && ap.target.acceleration == 0 && t_opt > 0);
+}
+
 /// The nine vectors of an input that always have one entry per axis (validate()
 /// names their fields in this order).
 template <int N>
@@ -112,8 +127,10 @@ bool lone_axis_lane(const Input<N>& in, Trajectory<N>& traj) noexcept {
   const double T = prof.duration();
   if (!(T >= in.minimum_duration)) return false;
   // A motion that starts or ends at rest can wait there: its set is [T, inf).
-  const bool at_rest = (ap.current.velocity == 0 && ap.current.acceleration == 0) ||
-                       (ap.target.velocity == 0 && ap.target.acceleration == 0);
+  // (Not a moving start already at its resting target within the tolerances: its
+  // optimum, lasting 0, holds the start state, which drifts off the target, so its
+  // set is blocked from the hold's end on: resting_set_is_known.)
+  const bool at_rest = resting_set_is_known(ap, T);
   Access::set(traj, 0) = DurationSet{T, 0, {}};
   Access::set_known(traj, 0, at_rest);
   Access::min_durations(traj)[0] = T;
@@ -353,16 +370,23 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
   for (int i = 0; i < n; ++i) {
     const AxisProblem ap = problem_of(i);
     // A motion that starts or ends at rest can wait there, so it takes every
-    // duration from its optimum on: its set has no blocked interval.
-    const bool at_rest = (ap.current.velocity == 0 && ap.current.acceleration == 0) ||
-                         (ap.target.velocity == 0 && ap.target.acceleration == 0);
+    // duration from its optimum on: its set has no blocked interval
+    // (resting_set_is_known: unless the optimum is the zero-length hold of a
+    // moving start already at its target, known only once it is solved).
+    const bool may_rest = (ap.current.velocity == 0 && ap.current.acceleration == 0) ||
+                          (ap.target.velocity == 0 && ap.target.acceleration == 0);
     Profile& prof = Access::profile(traj, i);
     DurationSet& set = Access::set(traj, i);
-    DurationSet* want = all_sets && !at_rest ? &set : nullptr;
+    DurationSet* want = all_sets && !may_rest ? &set : nullptr;
     const Result r = solve_optimal(i, ap, prof, want);
     if (r != Result::Finished) return fail(r, Field::TargetPosition, i, ap.target.position);
     if (!want) set = DurationSet{prof.duration(), 0, {}};
+    const bool at_rest = may_rest && resting_set_is_known(ap, prof.duration());
     Access::set_known(traj, i, want != nullptr || at_rest);
+    if (all_sets && may_rest && !at_rest) {  // DurationSets::All: the hold's set, blocked interval included
+      const Result rs = ensure_set(i);
+      if (rs != Result::Finished) return fail(rs, Field::TargetPosition, i, ap.target.position);
+    }
     Access::min_durations(traj)[i] = prof.duration();
     if (detail::synchronised(in, i)) T = std::fmax(T, prof.duration());
     longest = std::fmax(longest, prof.duration());

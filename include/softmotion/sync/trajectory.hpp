@@ -89,7 +89,9 @@ class Trajectory {
     return sets_[static_cast<std::size_t>(axis)];
   }
   /// True when duration_set(axis) was computed (always with DurationSets::All;
-  /// for a motion that starts or ends at rest, whose set has no blocked interval).
+  /// for a motion that starts or ends at rest, whose set has no blocked interval —
+  /// not for a moving start already at its resting target within the tolerances,
+  /// whose hold of 0 s drifts off it: detail::resting_set_is_known).
   [[nodiscard]] bool has_duration_set(int axis) const noexcept { return set_known_[static_cast<std::size_t>(axis)]; }
   /// Position extrema of `axis` over [0, duration()] with their times.
   [[nodiscard]] PositionExtrema position_extrema(int axis) const noexcept {
