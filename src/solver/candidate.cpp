@@ -110,6 +110,15 @@ bool is_valid(Candidate& c, const Problem1& q, const Tolerances& tol) noexcept {
   return ev <= tol.v + r.velocity && ep <= tol.p + r.position;
 }
 
+bool ends_within_rounding(const Candidate& c, const Problem1& q, const Tolerances& tol) noexcept {
+  constexpr double kFraction = 1e-3;  // emit_step1's "accurate"
+  const double ev = std::fabs(c.end_v - q.vf), ep = std::fabs(c.end_p - q.D);
+  if (!(std::fabs(c.end_a - q.af) <= kFraction * tol.a)) return false;
+  if (ev <= kFraction * tol.v && ep <= kFraction * tol.p) return true;
+  const Carried r = carried_rounding(c, q);
+  return ev <= kFraction * tol.v + r.velocity && ep <= kFraction * tol.p + r.position;
+}
+
 namespace {
 // End state and its sensitivities to each phase duration. Lengthening phase k by
 // dt adds (v_k, a_k, j_k) dt to the state at its end (the state derivative), and a
@@ -125,7 +134,11 @@ void end_and_sensitivities(const Candidate& c, const Problem1& q, double* t, dou
     const double jk = c.jerk[i];
     p += ti * (v + ti * (0.5 * a + ti * (jk / 6.0)));
     v += ti * (a + ti * (0.5 * jk));
-    a += ti * jk;
+    // As check_limits_and_integrate and Profile integrate (a ramp to a = 0 snaps to
+    // it): otherwise the residue of a ramp split at zero (family_udu.cpp), 6e-14
+    // after a ramp from -251, held for 2481 s, is an end error of 1.7e-7 that the
+    // stored states do not have, and the polish "corrects" it into them (fuzzing).
+    a = accumulate_acceleration(a, ti, jk);
     time += ti;
     ve[i] = v;
     ae[i] = a;

@@ -22,8 +22,9 @@ inline double max2(double a, double b) { return b > a ? b : a; }
 
 // The affine parametrisation t_k = alpha_k + B_k · x of a family's durations,
 // for polish(). Only the rare candidates that need polishing compute it (its
-// divisions were a tenth of a solve).
-using Affine = void (*)(const Problem1& q, double* alpha, double (*B)[2]);
+// divisions were a tenth of a solve). The candidate tells which ramps were split
+// (push_ramp_into_hold).
+using Affine = void (*)(const Problem1& q, const Candidate& c, double* alpha, double (*B)[2]);
 
 template <int N>
 void set_affine(const double (&a)[N], const double (&b)[N][2], double* alpha, double (*B)[2]) noexcept {
@@ -31,6 +32,26 @@ void set_affine(const double (&a)[N], const double (&b)[N][2], double* alpha, do
     alpha[i] = a[i];
     B[i][0] = b[i][0];
     B[i][1] = b[i][1];
+  }
+}
+
+// A jerk ramp jk from a_s to a_e that a hold at a_e follows. When it crosses zero
+// it is stored as two phases, to a = 0 and from there, of durations -a_s/jk and
+// a_e/jk, as the rest-to-rest closed form stores it: one phase (a_e - a_s)/jk
+// carries the absolute rounding of its whole length, and the hold turns the
+// acceleration that leaves into a velocity error. Fuzzing: a ramp from a peak of
+// 3.1e4 down to a_min = -0.147 at a jerk of 1e9 ended 7e-12 off a_min (the
+// rounding of 31139.38 alone is 3.6e-12), the hold of 6.6 s that followed put the
+// velocity 3e-11 below a forward-only axis's v_min = 0 where it should end
+// 1.1e-11 above it, and the enumeration rejected the time-optimal candidate. The
+// part from a = 0 ends within an ulp of a_e; the part to zero ends within the snap
+// of accumulate_acceleration.
+void push_ramp_into_hold(Candidate& c, double a_s, double a_e, double jk) noexcept {
+  if ((a_s < 0 && a_e > 0) || (a_s > 0 && a_e < 0)) {
+    c.push(-a_s / jk, jk);
+    c.push(a_e / jk, jk);
+  } else {
+    c.push((a_e - a_s) / jk, jk);
   }
 }
 
@@ -102,9 +123,24 @@ void emit_step1(Candidate& c, const Problem1& q, const Tolerances& tol, bool mir
                         std::fabs(c.end_a - q.af) <= 1e-3 * tol.a;
   if (!accurate) {
     double alpha[Candidate::kMax], B[Candidate::kMax][2];
-    affine(q, alpha, B);
+    affine(q, c, alpha, B);
     polish(c, q, alpha, B, x0, x1);
+    // A duration still negative after polishing: the family's exact solution needs
+    // it below zero, and check_limits_and_integrate clamps it to 0 when it is within
+    // kNegativeDurationTolerance of the motion's time scale. That tolerance is for
+    // the rounding of a zero duration; beyond it, the clamped profile ends off its
+    // target by what the dropped time moves, which the end tolerances may still
+    // accept, and then a profile that is not a solution of its family competes as
+    // the optimum. Fuzzing: a hold of -1.66e-9 s at a = 1e6 (the DUD twin of a UDU
+    // profile holding +1.66e-9 s at its start) clamped to 0 ended 1.66e-3 off the
+    // target velocity, within its tolerance of 0.01, and the hold at a_min = -318
+    // that the family had solved with it came out 1.05e-5 s short: the duration-set
+    // path answered 1.05e-5 s faster than the time-optimal type alone. Such a
+    // candidate is kept only when the clamp moved its end state by rounding.
+    bool clamped = false;
+    for (int i = 0; i < c.n; ++i) clamped = clamped || c.t[i] < 0;
     if (!is_valid(c, q, tol)) return;
+    if (clamped && !ends_within_rounding(c, q, tol)) return;
   }
   store(c, mirrored, out);
 }
@@ -134,7 +170,7 @@ void make_none(Candidate& c, const Problem1& q, double aP, double aQ) noexcept {
   c.push((q.af - aQ) / q.j, q.j);
 }
 
-void none_affine(const Problem1& q, double* alpha, double (*B)[2]) noexcept {
+void none_affine(const Problem1& q, const Candidate&, double* alpha, double (*B)[2]) noexcept {
   const double j = q.j;
   set_affine({-q.a0 / j, 0.0, q.af / j}, {{1 / j, 0}, {1 / j, -1 / j}, {0, -1 / j}}, alpha, B);
 }
@@ -200,7 +236,7 @@ void none_fixed(const Problem1& q, double T, const Tolerances& tol, bool mirrore
 void make_acc0(Candidate& c, const Problem1& q, double t2, double aQ) noexcept {
   c.n = 0;
   c.family = Family::UduAcc0;
-  c.push((q.a_max - q.a0) / q.j, q.j);
+  push_ramp_into_hold(c, q.a0, q.a_max, q.j);  // two phases when a0 < 0
   c.push(t2, 0.0);
   c.push((q.a_max - aQ) / q.j, -q.j);
   c.push((q.af - aQ) / q.j, q.j);
@@ -211,9 +247,14 @@ double acc0_t2(const Problem1& q, double aQ) noexcept {
   return -0.5 * (-sq(q.a0) - 2 * sq(aQ) + 2 * sq(A) + sq(q.af) + 2 * j * q.v0 - 2 * j * q.vf) / (A * j);
 }
 
-void acc0_affine(const Problem1& q, double* alpha, double (*B)[2]) noexcept {
+void acc0_affine(const Problem1& q, const Candidate& c, double* alpha, double (*B)[2]) noexcept {
   const double j = q.j, A = q.a_max;
-  set_affine({(A - q.a0) / j, 0.0, A / j, q.af / j}, {{0, 0}, {1, 0}, {0, -1 / j}, {0, -1 / j}}, alpha, B);
+  if (c.n == 5) {  // the first ramp split at a = 0
+    set_affine({-q.a0 / j, A / j, 0.0, A / j, q.af / j}, {{0, 0}, {0, 0}, {1, 0}, {0, -1 / j}, {0, -1 / j}}, alpha,
+               B);
+  } else {
+    set_affine({(A - q.a0) / j, 0.0, A / j, q.af / j}, {{0, 0}, {1, 0}, {0, -1 / j}, {0, -1 / j}}, alpha, B);
+  }
 }
 
 void acc0_step1(const Problem1& q, const Tolerances& tol, bool mirrored, double t_bound, CandidateList& out) noexcept {
@@ -282,7 +323,7 @@ void make_acc1(Candidate& c, const Problem1& q, double aP, double t4) noexcept {
   c.n = 0;
   c.family = Family::UduAcc1;
   c.push((aP - q.a0) / q.j, q.j);
-  c.push((aP - q.a_min) / q.j, -q.j);
+  push_ramp_into_hold(c, aP, q.a_min, -q.j);  // two phases when aP > 0
   c.push(t4, 0.0);
   c.push((q.af - q.a_min) / q.j, q.j);
 }
@@ -292,9 +333,14 @@ double acc1_t4(const Problem1& q, double aP) noexcept {
   return -0.5 * (-sq(q.a0) + 2 * sq(aP) - 2 * sq(An) + sq(q.af) + 2 * j * q.v0 - 2 * j * q.vf) / (An * j);
 }
 
-void acc1_affine(const Problem1& q, double* alpha, double (*B)[2]) noexcept {
+void acc1_affine(const Problem1& q, const Candidate& c, double* alpha, double (*B)[2]) noexcept {
   const double j = q.j, An = q.a_min;
-  set_affine({-q.a0 / j, -An / j, 0.0, (q.af - An) / j}, {{1 / j, 0}, {1 / j, 0}, {0, 1}, {0, 0}}, alpha, B);
+  if (c.n == 5) {  // the second ramp split at a = 0
+    set_affine({-q.a0 / j, 0.0, -An / j, 0.0, (q.af - An) / j}, {{1 / j, 0}, {1 / j, 0}, {0, 0}, {0, 1}, {0, 0}},
+               alpha, B);
+  } else {
+    set_affine({-q.a0 / j, -An / j, 0.0, (q.af - An) / j}, {{1 / j, 0}, {1 / j, 0}, {0, 1}, {0, 0}}, alpha, B);
+  }
 }
 
 void acc1_step1(const Problem1& q, const Tolerances& tol, bool mirrored, double t_bound, CandidateList& out) noexcept {
@@ -360,17 +406,22 @@ void acc1_fixed(const Problem1& q, double T, const Tolerances& tol, bool mirrore
 void make_acc0_acc1(Candidate& c, const Problem1& q, double t2, double t4) noexcept {
   c.n = 0;
   c.family = Family::UduAcc0Acc1;
-  c.push((q.a_max - q.a0) / q.j, q.j);
+  push_ramp_into_hold(c, q.a0, q.a_max, q.j);      // two phases when a0 < 0
   c.push(t2, 0.0);
-  c.push((q.a_max - q.a_min) / q.j, -q.j);
+  push_ramp_into_hold(c, q.a_max, q.a_min, -q.j);  // always two phases
   c.push(t4, 0.0);
   c.push((q.af - q.a_min) / q.j, q.j);
 }
 
-void acc0_acc1_affine(const Problem1& q, double* alpha, double (*B)[2]) noexcept {
+void acc0_acc1_affine(const Problem1& q, const Candidate& c, double* alpha, double (*B)[2]) noexcept {
   const double j = q.j, A = q.a_max, An = q.a_min;
-  set_affine({(A - q.a0) / j, 0.0, (A - An) / j, 0.0, (q.af - An) / j}, {{0, 0}, {1, 0}, {0, 0}, {0, 1}, {0, 0}},
-             alpha, B);
+  if (c.n == 7) {  // both ramps into the holds split at a = 0
+    set_affine({-q.a0 / j, A / j, 0.0, A / j, -An / j, 0.0, (q.af - An) / j},
+               {{0, 0}, {0, 0}, {1, 0}, {0, 0}, {0, 0}, {0, 1}, {0, 0}}, alpha, B);
+  } else {  // the ramp from a_max to a_min split
+    set_affine({(A - q.a0) / j, 0.0, A / j, -An / j, 0.0, (q.af - An) / j},
+               {{0, 0}, {1, 0}, {0, 0}, {0, 0}, {0, 1}, {0, 0}}, alpha, B);
+  }
 }
 
 void acc0_acc1_step1(const Problem1& q, const Tolerances& tol, bool mirrored, double t_bound,

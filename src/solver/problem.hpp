@@ -146,6 +146,12 @@ bool check_limits_and_integrate(Candidate& c, const Problem1& q, const Tolerance
 /// check_limits_and_integrate plus the end state against the target.
 bool is_valid(Candidate& c, const Problem1& q, const Tolerances& tol) noexcept;
 
+/// After is_valid (end state integrated): the end state within a thousandth of the
+/// tolerances plus the rounding the candidate carries (is_valid's allowance for
+/// it), the accuracy a closed-form root reaches. For step-1 candidates that needed
+/// a genuinely negative duration clamped to 0 (family_udu.cpp, emit_step1).
+bool ends_within_rounding(const Candidate& c, const Problem1& q, const Tolerances& tol) noexcept;
+
 /// Newton polishing on the unreduced end-state equations (ALGORITHM.md §4.2):
 /// the candidate's durations are affine in two parameters x, t_k = alpha_k + B_k · x,
 /// chosen by the family so that the end acceleration is exact for every x.

@@ -73,8 +73,15 @@ std::vector<Case> load(std::vector<std::string>* header = nullptr) {
   return cases;
 }
 
+// mode min_time_set: solve_min_time with the duration set requested, which runs the
+// general enumeration where min_time may take the rest-to-rest closed form.
 Result run(const Case& c, Profile& prof) {
-  return c.mode == "duration" ? solve_for_duration(c.problem, c.request, prof) : solve_min_time(c.problem, prof);
+  if (c.mode == "duration") return solve_for_duration(c.problem, c.request, prof);
+  if (c.mode == "min_time_set") {
+    DurationSet set;
+    return solve_min_time(c.problem, prof, &set);
+  }
+  return solve_min_time(c.problem, prof);
 }
 
 class RegressionTest : public ::testing::TestWithParam<Case> {};

@@ -217,5 +217,25 @@ TEST(RootsTest, RootsAreRefinedToRounding) {
   }
 }
 
+TEST(RootsTest, RootFarFromTheMidpointOfAWideBracket) {
+  // The acc0 quartic of a rest-to-rest problem (a_max = A, a_min = -5.4e5, D, j = 1):
+  // 0.5 x⁴ - A x³ + 0.5 A² x² - D A on [a_min, -A/2], one root at -2.53e-3. Newton
+  // from the midpoint -2.7e5 gains only a quarter of the distance per step there,
+  // and its 64 steps stopped at -2.77e-3 (fuzzing; the candidate missed its target
+  // by 1.4e-8 against a tolerance of 1e-8).
+  const double A = 0.0010485754357005066, D = 3.9029583037697435e-08;
+  const double c[5] = {0.5, -A, 0.5 * A * A, 0.0, -D * A};
+  double r[4];
+  ASSERT_EQ(roots_in_interval(c, 4, -537890.06468543864, -0.00051068536996649253, r), 1);
+  double f, df;
+  poly_eval2(c, 4, r[0], f, df);
+  EXPECT_LE(std::fabs(f), 1e-13 * poly_magnitude(c, 4, r[0]) + 4e-16 * std::fabs(df * r[0])) << r[0];
+  EXPECT_NEAR(r[0], -0.0025289118602794159, 1e-15);
+  // The same with the root 1e12 times nearer zero than the bracket's far end.
+  const double c2[5] = {1.0, 0.0, 0.0, 0.0, -1e-24};  // x⁴ = 1e-24: x = -1e-6
+  ASSERT_EQ(roots_in_interval(c2, 4, -1e6, -1e-7, r), 1);
+  EXPECT_NEAR(r[0], -1e-6, 1e-20);
+}
+
 }  // namespace
 }  // namespace softmotion::detail

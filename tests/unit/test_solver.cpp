@@ -312,5 +312,55 @@ TEST(SolverTest, TimeScaledRestToRestKeepsThePatternWithLowerLimits) {
   }
 }
 
+// The enumeration behind solve_min_time with a duration set must find the optimum
+// that the rest-to-rest closed form (and the type-selected search) finds without it.
+// Inputs from fuzz_step1 (tests/fuzz/regression/fuzz_step1/), at full precision.
+void expect_same_optimum_with_the_duration_set(const AxisProblem& p) {
+  Profile alone, with_set;
+  DurationSet set;
+  ASSERT_EQ(solve_min_time(p, alone), Result::Finished);
+  ASSERT_EQ(solve_min_time(p, with_set, &set), Result::Finished);
+  EXPECT_NEAR(with_set.duration(), alone.duration(), 1e-9 * (1 + alone.duration()));
+  EXPECT_EQ(set.t_min, with_set.duration());
+  EXPECT_TRUE(ProfileIsValid(with_set, p));
+}
+
+TEST(SolverTest, EnumerationFindsARootFarFromItsSearchIntervalsMidpoint) {
+  // a_max = 1e-3 against a_min = -5.4e5: the acc0 root a_Q = -2.5e-3 lies 1e8 times
+  // nearer zero than the search interval's midpoint, where Newton's 64 steps ended
+  // 10 % short; the duration set path answered error_no_solution.
+  expect_same_optimum_with_the_duration_set(problem({0.039420985200382896, 0, 0}, {0.039421024229965934, 0, 0},
+                                                    {1, -1, 0.0010485754357005066, -537890.06468543864, 1}));
+  expect_same_optimum_with_the_duration_set(
+      problem({0.039420985200382896, 0, 0}, {0.039421236389026046, 0, 0},
+              {1, -331466.36054791766, 0.0010485754357005066, -537890.06468543864, 0.57700695540371139}));
+  expect_same_optimum_with_the_duration_set(problem({1.0000000000000001e-15, 0, 0}, {2.511886441509577e-07, 0, 0},
+                                                    {1.891665896253746, -1.891665896253746, 0.001, -1000000,
+                                                     1.5848931924611134}));
+}
+
+TEST(SolverTest, EnumerationRampsIntoAHoldCrossingZeroInTwoPhases) {
+  // Forward-only axes, a_max = 1.5e5 against a_min = -0.15 at a jerk of 1e9: the
+  // acc1 ramp from a peak of 3.1e4 down to a_min, stored as one phase, ended 7e-12
+  // off a_min, and the hold of 6.6 s after it took the velocity 3e-11 below v_min =
+  // 0: the time-optimal candidate was rejected and the duration-set path answered
+  // 6.5897 s instead of 6.5869 s (34.5974 s instead of 34.5826 s).
+  expect_same_optimum_with_the_duration_set(problem(
+      {0, 0, 0}, {3.1934851178717754, 0, 0}, {3.5597153742291892, 0, 148650.90037502092, -0.14721118037563091, 1e9}));
+  expect_same_optimum_with_the_duration_set(problem({71.852704928517127, 0, 0}, {72.53691159993059, 0, 0},
+                                                    {1, 0, 148650.90037502092, -0.0011442030206520791, 1e9}));
+}
+
+TEST(SolverTest, EnumerationDoesNotClampAGenuinelyNegativeHold) {
+  // From a = a_max = 1e6 to a = a_max with a_min = -318: the UDU profile holds a_max
+  // for 1.66e-9 s first; its DUD twin needs that hold at its end, -1.66e-9 s long.
+  // Clamped to 0 (within 1e-12 of the 3150-s motion), it ended 1.66e-3 off the
+  // target velocity, inside the tolerance of 0.01, and 1.05e-5 s sooner.
+  expect_same_optimum_with_the_duration_set(problem({0, -1.0000000000000001e-15, 1000000},
+                                                    {2.6158263561908699, 0, 1000000},
+                                                    {1000000, -999999.99999999965, 1000000, -317.65872199586579,
+                                                     1000000}));
+}
+
 }  // namespace
 }  // namespace softmotion

@@ -108,11 +108,47 @@ template <int N>
   return r;
 }
 
+// The continuation of refine() after kNewtonSteps Newton steps without convergence.
+// Newton approaches a root from one side and only steps out of the bracket near
+// it, so far from every root of f it keeps inside and converges linearly: where
+// the leading term dominates, each step removes 1/N of the distance (3/4 remains
+// for a quartic), and 64 steps cover only a factor 1e8. The acceleration searches
+// span [a_min, a_max] with limits 5e8 apart (a_min = -5.4e5 against a root at
+// -2.5e-3, a_max = 1e-3: fuzzing), where those 64 steps ended 10 % short of the
+// root and the candidate missed its target. Here a Newton step must at least
+// halve the one before it (the safeguard of Numerical Recipes' rtsafe), else the
+// bracket is bisected, which takes at most ~2100 halvings for any double bracket.
+template <int N>
+[[nodiscard]] double refine_slow(const double* c, double lo, double hi, double flo, double x) noexcept {
+  double last_step = hi - lo;
+  for (int it = 0; it < 2200; ++it) {
+    double f, df;
+    eval2<N>(c, x, f, df);
+    if (f == 0.0) return x;
+    if ((f < 0.0) == (flo < 0.0)) {
+      lo = x;
+      flo = f;
+    } else {
+      hi = x;
+    }
+    if (hi - lo <= 4e-16 * std::fabs(x) + 1e-300) return x;
+    double next = (df != 0.0) ? x - f / df : 0.5 * (lo + hi);
+    if (std::fabs(next - x) <= 4e-16 * std::fabs(x)) return next >= lo && next <= hi ? next : x;
+    if (!(next > lo && next < hi) || !(std::fabs(next - x) <= 0.5 * last_step)) next = 0.5 * (lo + hi);
+    if (next == x) return x;  // the bracket holds no double between its ends
+    last_step = std::fabs(next - x);
+    x = next;
+  }
+  return x;
+}
+
 // Root in [lo, hi] of a polynomial monotone there, f(lo) = flo and f(hi) of
-// opposite signs: Newton from x, safeguarded by bisection of the bracket.
+// opposite signs: Newton from x, safeguarded by bisection of the bracket (and by
+// refine_slow when Newton has not converged after kNewtonSteps steps).
+inline constexpr int kNewtonSteps = 64;
 template <int N>
 [[nodiscard]] inline double refine(const double* c, double lo, double hi, double flo, double x) noexcept {
-  for (int it = 0; it < 64; ++it) {
+  for (int it = 0; it < kNewtonSteps; ++it) {
     double f, df;
     eval2<N>(c, x, f, df);
     if (f == 0.0) return x;
@@ -132,9 +168,9 @@ template <int N>
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     const double step = std::fabs(next - x);
     x = next;
-    if (step <= 4e-16 * std::fabs(x) || hi - lo <= 4e-16 * std::fabs(x) + 1e-300) break;
+    if (step <= 4e-16 * std::fabs(x) || hi - lo <= 4e-16 * std::fabs(x) + 1e-300) return x;
   }
-  return x;
+  return refine_slow<N>(c, lo, hi, flo, x);
 }
 
 template <int N>
