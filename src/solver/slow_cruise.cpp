@@ -134,6 +134,15 @@ namespace {
 // Returns 1 with the level, 0 when the bracketed search would refuse too, -1
 // when undecided (a level with t_c < 0 met, or slow progress): then the caller
 // runs the bracketed search.
+// True when a level moved by dv keeps t_c >= 0, judged by the pulses' rates of
+// change at m (twice over, for the curvature): |d(T1 + T2) / dv_c| = 1 / |a_P1| +
+// 1 / |a_P2|, and |a_Pk| = j times the ramp between pulse k's peak and the cruise.
+bool tc_covers(const Level& m, double dv, double j) noexcept {
+  const double r1 = j * m.p1.t[2], r2 = j * m.p2.t[0];
+  if (!(r1 > 0) || !(r2 > 0)) return dv == 0 && m.tc >= 0;
+  return m.tc * r1 * r2 >= 2 * dv * (r1 + r2);  // (without divisions: the Newton loop is hot)
+}
+
 int newton_level(const Problem1& q, double T, const Tolerances& tol, double accuracy, Candidate& out) noexcept {
   const double tc_tol = -1e-12 * (T > 1 ? T : 1);
   double lo = q.v_min, hi = q.v_max;
@@ -162,7 +171,15 @@ int newton_level(const Problem1& q, double T, const Tolerances& tol, double accu
     // to the square of this residual) strictly inside the velocity limits: the
     // target is reachable at T, so this level is the answer the strict test would
     // give, and the last evaluation is spared.
-    if (std::fabs(fm) <= 1e-3 * tol.p && next > q.v_min && next < q.v_max) {
+    // The root must also keep t_c >= 0 (where the pulses overlap the shape does
+    // not exist: the target lies beyond the extremals). Moving the level by dv
+    // changes each pulse's duration by dv / |a_P|, its peak, and the ramp between
+    // the peak and the cruise lasts |a_P| / j: the step is taken only when t_c
+    // covers twice that change (fuzzing: D 1.5e-7 beyond P_max(T) at T = 0.83 t_min,
+    // within 1e-3 of a tolerance of 2.6e-4, was answered although the duration set
+    // rightly excludes T; the next level had t_c < 0).
+    if (std::fabs(fm) <= 1e-3 * tol.p && next > q.v_min && next < q.v_max &&
+        tc_covers(m, std::fabs(next - v), q.j)) {
       return level_candidate(q, m, tol, out) ? 1 : -1;
     }
     if (!(next > lo && next < hi)) {

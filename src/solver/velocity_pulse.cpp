@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "families.hpp"
+#include "softmotion/core/integrate.hpp"
 
 namespace softmotion::detail {
 
@@ -56,7 +57,18 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   }
   out.t[0] = (peak - as) * ij;
   out.t[1] = hold > 0 ? hold : 0;
-  out.t[2] = (peak - ae) * ij;
+  // The last ramp starts from the acceleration the first one reaches as the phases
+  // are integrated (core/integrate.hpp), not from the ideal peak: a ramp from
+  // a_s = 960 down to a_min = -1.575 lands 5e-14 off a_min (a rounding of 960's
+  // size), and a last ramp computed from a_min then ended a pulse into a cruise at
+  // a = -5e-14 instead of 0 (not snapped: 250 ulps of 1.575), which a cruise of
+  // 8700 s turned into a velocity 5e-10 beyond its limit (fuzzing: step 2 refused
+  // durations the duration set contains). From the reached value the last ramp
+  // lands within an ulp or two of its own size, which accumulate_acceleration snaps
+  // to a = 0. (s · accumulate_acceleration(a_s, t, s j) is the mirrored value
+  // exactly: the snap is symmetric.)
+  const double reached = out.t[0] > 0 ? s * accumulate_acceleration(a_s, out.t[0], s * j) : as;
+  out.t[2] = (reached - ae) * ij;
   out.jerk[0] = s * j;
   out.jerk[1] = 0;
   out.jerk[2] = -s * j;

@@ -31,6 +31,8 @@ namespace softmotion {
 namespace detail {
 namespace {
 
+constexpr double kEpsilon = 2.220446049250313e-16;  // DBL_EPSILON
+
 bool valid_velocity(Candidate& c, const Problem1& q, double T, const Tolerances& tol) noexcept {
   if (!check_limits_and_integrate(c, q, tol)) return false;
   return std::fabs(c.end_v - q.vf) <= tol.v && std::fabs(c.end_a - q.af) <= tol.a &&
@@ -72,7 +74,17 @@ bool reduced_jerk(const Problem1& q, double T, const Tolerances& tol, Candidate&
     double r[2];
     const int n = solve_quadratic(2.0, -4 * m.dv / T, 2 * m.dv * (m.a0 + m.af) / T - m.a0 * m.a0 - m.af * m.af, r);
     for (int i = 0; i < n; ++i) {
-      if (r[i] >= m.a0 && r[i] >= m.af && r[i] <= m.A) consider((2 * r[i] - m.a0 - m.af) / T, r[i], 0.0);
+      if (!(r[i] >= m.a0 && r[i] >= m.af && r[i] <= m.A)) continue;
+      // A peak within rounding of both ends (a0 = af and Δv = a0 T: the pulse
+      // degenerates to holding a0) gives a ramp height 2 a_P - a0 - af of rounding
+      // noise, and with it a jerk of 1e-17, 0 (NaN durations) or -1e-17 at random:
+      // the shape passed or failed from one ulp of T to the next wherever holding
+      // a0 ends within the tolerances (fuzzing: a0 = af = 5.3e-5, Δv = 1e-15, whose
+      // duration set got blocked intervals out of that noise). Holding is decided
+      // by hold_velocity below, with a margin.
+      const double height = 2 * r[i] - m.a0 - m.af;
+      if (height <= 8 * kEpsilon * (std::fabs(r[i]) + std::fabs(m.a0) + std::fabs(m.af))) continue;
+      consider(height / T, r[i], 0.0);
     }
     const double den = (m.A - m.a0) * (m.A - m.a0) + (m.A - m.af) * (m.A - m.af);
     if (den > 0) {
@@ -115,6 +127,21 @@ bool ramp_between_holds(const Problem1& q, double T, const Tolerances& tol, Cand
   out.push(tr, q.af > q.a0 ? q.j : -q.j);
   out.push(rest - x, 0.0);
   return valid_velocity(out, q, T, tol);
+}
+
+// Holding the start state for T, when that alone ends at the target within the
+// tolerances (a0 = af, and the drift a0 T within the velocity tolerance): the
+// velocity interface's counterpart of hold_for (prepared.cpp), with the same margin
+// of 1e-6 of each bound so that an independent check's rounding does not decide at
+// the edge where the drift reaches the tolerance.
+bool hold_velocity(const Problem1& q, double T, const Tolerances& tol, Candidate& out) noexcept {
+  if (!(std::fabs(q.af - q.a0) <= tol.a)) return false;  // (the common case, at once)
+  out.n = 0;
+  out.family = Family::Velocity;
+  out.push(T, 0.0);
+  constexpr double kMargin = 1 - 1e-6;
+  return valid_velocity(out, q, T, tol) && std::fabs(out.end_v - q.vf) <= kMargin * tol.v &&
+         std::fabs(out.end_a - q.af) <= kMargin * tol.a;
 }
 
 bool cruise_level(const Problem1& q, double T, double vc, const Tolerances& tol, Candidate& out) noexcept {
@@ -161,7 +188,7 @@ bool velocity_for_duration(const Problem1& q, double T, const Tolerances& tol, C
   for (double vc : levels) {
     if (cruise_level(q, T, vc, tol, out)) return true;
   }
-  return false;
+  return hold_velocity(q, T, tol, out);
 }
 
 void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, DurationSet& ds) noexcept {

@@ -362,5 +362,144 @@ TEST(SolverTest, EnumerationDoesNotClampAGenuinelyNegativeHold) {
                                                      1000000}));
 }
 
+// Fuzzing (fuzz_step2): velocity-interface starts whose acceleration equals the
+// target's and whose velocity is 1e-15 from it: holding a0 = 5.3e-5 ends within the
+// velocity tolerance (1.9e-8) for every T up to 3.6e-4 s, and the degenerate
+// reduced-jerk pulse (a ramp height of rounding noise) passed or failed from one
+// ulp of T to the next there, so the duration set got blocked intervals out of
+// that noise and step 2 refused durations inside the set. The hold is now a shape
+// of its own, with a margin, and the noise is not.
+TEST(SolverTest, VelocityDurationsOfAHeldStartAreNotRoundingNoise) {
+  AxisLimits l;
+  l.max_velocity = 1.9121136199363757;
+  l.min_velocity = -1.9121136199363757;
+  l.max_acceleration = 0.0010449344233134164;
+  l.min_acceleration = -0.0010449344233134164;
+  l.max_jerk = 0.99999999999999956;
+  const State start{-0.69701811950830572, -1.0000000000000001e-15, 5.2920383779312286e-05};
+  const double vf = 0, af = 5.2920383779312286e-05;
+  Profile opt;
+  DurationSet ds;
+  ASSERT_EQ(solve_velocity(start, vf, af, l, opt, &ds), Result::Finished);
+  EXPECT_EQ(ds.n_blocked, 0);  // every duration from the optimum on: held, or the dip of 4 a0 / j
+  AxisProblem p;
+  p.current = start;
+  p.target = State{start.position, vf, af};
+  p.limits = l;
+  testing::CheckOptions velocity_only;
+  velocity_only.check_position = false;
+  for (double T : {2.4437142843281355e-05, 2.1894988576727302e-05, 2.6172270890656103e-09, 2.0852109650889704e-04,
+                   1e-4, 3e-4, 1e-3}) {
+    Profile prof;
+    ASSERT_EQ(solve_velocity_for_duration(start, vf, af, l, T, prof), Result::Finished) << T;
+    EXPECT_NEAR(prof.duration(), T, 1e-15);
+    EXPECT_TRUE(testing::ProfileIsValid(prof, p, velocity_only)) << T;
+  }
+}
+
+// Fuzzing (fuzz_step2): a start at a = 960 whose ramp into a cruise passes
+// a_min = -1.575. That ramp lands on a_min only within a rounding of 960's size
+// (5e-14), and the ramp back to a = 0, computed from a_min, ended the pulse at
+// a = -5e-14 rather than 0; the cruise of 8700 s turned that into a velocity
+// 5e-10 beyond v_min, and step 2 refused the duration that the set contains.
+TEST(SolverTest, PulsesIntoALongCruiseEndAtZeroAcceleration) {
+  AxisProblem p;
+  p.current = State{0, 1.0000000000000002e-10, 960.23124930676829};
+  p.target = State{-0.0010364878184875503, -9.7144514654701197e-17, 960.23124978688395};
+  p.limits.max_velocity = 0.10000000000000001;
+  p.limits.min_velocity = -0.09999999999999995;
+  p.limits.max_acceleration = 1464.7339735840101;
+  p.limits.min_acceleration = -1.575012098204811;
+  p.limits.max_jerk = 4610220.2653364008;
+  Profile opt;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
+  for (double T : {8707.5399164598057, 48.179044140600482, 1000.0}) {
+    ASSERT_TRUE(ds.contains(T)) << T;
+    Profile prof;
+    ASSERT_EQ(solve_for_duration(p, T, prof), Result::Finished) << T;
+    EXPECT_TRUE(testing::ProfileIsValid(prof, p)) << T;
+  }
+  // The velocity interface of the same start, into the same target state.
+  Profile vopt;
+  DurationSet vds;
+  ASSERT_EQ(solve_velocity(p.current, p.target.velocity, p.target.acceleration, p.limits, vopt, &vds),
+            Result::Finished);
+  const double T = 8710.7156353536502;
+  ASSERT_TRUE(vds.contains(T));
+  Profile prof;
+  EXPECT_EQ(solve_velocity_for_duration(p.current, p.target.velocity, p.target.acceleration, p.limits, T, prof),
+            Result::Finished);
+}
+
+// Fuzzing (fuzz_step2): at T = 0.83 t_min the target (D = 0, p = -26375, where the
+// position tolerance is 2.6e-4) lies 1.5e-7 beyond the farthest reachable position
+// P_max(T). The slowing velocity motion's Newton search stopped within 1e-3 of the
+// tolerance, taking the root one step away for granted, but that step had t_c < 0
+// (the pulses overlap: no such profile), and step 2 answered a duration the set
+// rightly excludes.
+TEST(SolverTest, SlowCruiseDoesNotAnswerDurationsShorterThanTheOptimum) {
+  AxisProblem p;
+  p.current = State{-26375.140477046374, 0, -0.14867475671626845};
+  p.target = State{-26375.140477046374, 0, 0};
+  p.limits.max_velocity = 1e6;
+  p.limits.min_velocity = -1e6;
+  p.limits.max_acceleration = 101.49375188959014;
+  p.limits.min_acceleration = -101.49375188959014;
+  p.limits.max_jerk = 100.38018098203358;
+  Profile opt;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
+  const double T = 0.0053805539442753937;
+  ASSERT_LT(T, ds.t_min * (1 - 1e-6));
+  Profile prof;
+  EXPECT_EQ(solve_for_duration(p, T, prof), Result::ErrorDurationInfeasible);
+  ASSERT_EQ(solve_for_duration(p, ds.t_min, prof), Result::Finished);
+  EXPECT_TRUE(testing::ProfileIsValid(prof, p));
+}
+
+
+// Fuzzing (fuzz_step2): forward-only axes (v_min = 0) whose target lies within the
+// position tolerance of where stopping leaves them. Step 2 takes the stop-and-go
+// motion at every T from its duration on, but the duration set knew only the exact
+// families: it began at a later optimum (3.6e-4 s, a dip 1e-8 below v = 0 that the
+// velocity tolerance of v_max = 3.8e5 allows, against a stop-and-go motion of
+// 2.0e-4 s), or, with a brake, said nothing of the gap between the exact optimum
+// and the stop-and-go motion, where no profile reaches the target.
+TEST(SolverTest, ForwardOnlyStopAndGoIsInTheDurationSet) {
+  AxisProblem p;
+  p.current = State{0, -4.9406564584124654e-324, 0.00019735837146650663};
+  p.target = State{0, 0, 0};
+  p.limits.max_velocity = 377112.2049424196;
+  p.limits.min_velocity = 0;
+  p.limits.max_acceleration = 0.0010525619200893158;
+  p.limits.min_acceleration = -0.0010525619200893155;
+  p.limits.max_jerk = 2.4160630457682362;
+  Profile opt, prof;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
+  EXPECT_TRUE(testing::ProfileIsValid(opt, p));
+  const double T = 0.00034101148649999145;
+  ASSERT_EQ(solve_for_duration(p, T, prof), Result::Finished);
+  EXPECT_TRUE(ds.contains(T));
+
+  AxisProblem b;  // a brake first, then a gap before the stop-and-go motion
+  b.current = State{-0.93051041428244452, 0, -0.0023385210729265763};
+  b.target = State{-0.92863590007665364, 0.047406355796025541, -0.13409956777563337};
+  b.limits.max_velocity = 0.10332154468364542;
+  b.limits.min_velocity = 0;
+  b.limits.max_acceleration = 1.596406026190033;
+  b.limits.min_acceleration = -1.596406026190033;
+  b.limits.max_jerk = 37.280427864617131;
+  ASSERT_EQ(solve_min_time(b, opt, &ds), Result::Finished);
+  for (double t : {0.075160452625184171, 0.075190558202665236, 0.08, 1.0}) {
+    const Result r = solve_for_duration(b, t, prof);
+    EXPECT_EQ(ds.contains(t), r == Result::Finished) << t;
+    if (r == Result::Finished) {
+      EXPECT_TRUE(testing::ProfileIsValid(prof, b)) << t;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace softmotion
