@@ -128,6 +128,11 @@ std::string describe(const Validation& v) {
   const std::string x = number(v.value);
   // Via points report the index of the point as the value (the axis is the coordinate).
   // (An ErrorOutOfRange with bound 0 comes from a solver, not from the magnitude test.)
+  if ((v.field == Field::IntermediatePositions || v.field == Field::IntermediatePoses) &&
+      v.code == Result::ErrorOutOfRange && v.bound == 0) {
+    return "the motion through via point " + x + " (" + f +
+           ") lies beyond the supported range (docs/reliability.md) and cannot be computed within the tolerances";
+  }
   if (v.field == Field::IntermediatePositions &&
       (v.code == Result::ErrorNotFinite || (v.code == Result::ErrorOutOfRange && v.bound != 0))) {
     return f + " of via point " + x +
@@ -138,8 +143,15 @@ std::string describe(const Validation& v) {
     case Result::ErrorOutOfRange:
       if (v.bound == 0) {
         // From a solver (no magnitude to compare with): the motion itself is too large.
-        return "the motion for " + f + " = " + x +
-               " lies beyond the supported range (docs/reliability.md) and cannot be computed within the tolerances";
+        // A pose field (the pose layer's chart coordinates are not the field's values)
+        // is named without a value; no field at all names none.
+        const char* tail = " lies beyond the supported range (docs/reliability.md) and cannot be computed within the tolerances";
+        if (v.field == Field::None) return std::string("the motion") + tail;
+        if (v.field >= Field::CurrentPosePosition || v.field == Field::CurrentOrientation ||
+            v.field == Field::TargetOrientation) {
+          return "the motion for " + f + tail;
+        }
+        return "the motion for " + f + " = " + x + tail;
       }
       if (v.bound == tolerance::kMinLimit && std::fabs(v.value) < v.bound) {
         return f + " = " + x + " is below the smallest supported limit " + number(v.bound);

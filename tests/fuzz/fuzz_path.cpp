@@ -235,6 +235,31 @@ std::string limits_everywhere(const Profile& prof, const AxisLimits& l) {
   return {};
 }
 
+/// A lower bound on the duration of segment k's straight-line motion [s]: its length
+/// over the fastest speed the line allows, min_i(max_velocity_i / |u_i|) (the
+/// segment's own limits when it has them) and the norm limit. A path is built from
+/// these 1-D motions (ALGORITHM.md §10), so a segment lasting longer than 1e4 s lies
+/// beyond the supported range (docs/reliability.md: durations up to 1e4 s) whatever its
+/// length: 1e4 at a norm velocity limit of 1e-3 lasts 1e7 s (fuzz_path 7f038518…,
+/// whose segment is 1e4 long, on the edge the length test accepts).
+template <int N>
+double segment_duration_bound(const PathInput<N>& in, std::size_t k) {
+  const Vector<N> d = in.positions[k + 1] - in.positions[k];
+  const double length = d.norm();
+  if (!(length > 0)) return 0;
+  const bool own = k < in.segment_limits.size() && in.segment_limits[k];
+  double speed = kInf;
+  for (int i = 0; i < in.axes(); ++i) {
+    const double ui = std::fabs(d[i]) / length;
+    if (ui == 0) continue;
+    double v = own ? in.segment_limits[k]->max_velocity[i] : in.max_velocity[i];
+    if (!own && d[i] < 0 && in.min_velocity) v = -(*in.min_velocity)[i];
+    speed = std::fmin(speed, v / ui);
+  }
+  if (in.norm_limits) speed = std::fmin(speed, in.norm_limits->max_velocity);
+  return length / speed;
+}
+
 template <int N>
 bool has_forward_only(const PathInput<N>& in) {
   if (!in.min_velocity) return false;
@@ -266,6 +291,7 @@ void run(Bytes& b, const Options& o, int n) {
       for (const AxisLimits& l : check_limits(in)) explained = explained || limits_beyond_range(l);
       for (std::size_t k = 1; k < in.positions.size(); ++k) {
         explained = explained || (in.positions[k] - in.positions[k - 1]).cwiseAbs().maxCoeff() > 1e4;
+        explained = explained || segment_duration_bound(in, k - 1) > 1e4;
       }
     }
     if (!explained) finding(std::string("valid path answered with ") + to_string(r) + " (" + describe(details) + ")", what);

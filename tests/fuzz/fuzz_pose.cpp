@@ -523,8 +523,9 @@ void check_trajectory(const PoseInput& in, const PoseTrajectory& t, const std::s
     finding("does not start at the current pose: " + vec(s0.pose.position) + " " + testing::format(s0.pose.orientation),
             what);
   }
-  // The chart rounds components below 1e-14 of the largest vector of a group to zero
-  // (snap_rounding); the group's displacement takes part in that scale.
+  // The chart rounds each vector's components below 1e-14 of its largest to zero
+  // (snap_rounding): within 1e-13 of the group's largest vector, its displacement
+  // included.
   const double lin_group = std::max({in.current_twist.linear.norm(), in.current_twist_rate.linear.norm(),
                                       in.target_twist.linear.norm(), in.target_twist_rate.linear.norm(),
                                       position ? (in.target_pose.position - in.current_pose.position).norm() : 0.0});
@@ -606,9 +607,35 @@ void check_trajectory(const PoseInput& in, const PoseTrajectory& t, const std::s
                   " (tolerance " + number(tw_chart) + ")",
               what);
     }
-    if ((e.twist_rate.angular - in.target_twist_rate.angular).norm() > ta) {
+    // α = R J(r) r̈ + R H_r[ṙ, ṙ] moves with the chart's end error δr too, through
+    // ∂α/∂r·δr = H_r[δr, r̈] + (∂_r H_r[ṙ, ṙ])·δr: |H[x, y]| <= c_h |x| |y| (above),
+    // and |(∂_r H_r[x, x])·d| <= kChartCurvature |d| |x|² over |r| <= 2π. The latter is
+    // the derivative of jacobian_rate_times in r, term by term: with θ = |r|,
+    // 4|a_ss|θ³ + 4|a_s|θ + 4|b_ss|θ⁴ + 8|b_s|θ² + |b| <= 1.2589 (sup at θ = 4.46;
+    // 1.0637 over θ <= π; 1/6 at θ = 0), and 2e6 random (r, x, d) with |r| <= π give at
+    // most 0.19 by central differences. The end errors of the chart's position, which
+    // the solver allows as kTravelRelative of the distance travelled, are large beside
+    // those of its rates on a plan that travels far in the chart: 1fc5d90d… (fuzz_pose)
+    // travels 1.3e9 rad, ends 6.2e-7 off r_f — within dr = 5.2e-5 — with |r̈| = 2041 and
+    // |ṙ| = 176, which moves α by 3.13e-3 (all of its error: the rate errors account for
+    // 3e-9); 92c491c9… ends 1.7e-6 off (dr = 1.7e-4) with |r̈| = 535, α off by 8.9e-5.
+    // The measured δr is used (its bound dr is checked here, and through the end pose
+    // above), so the term stays as small as the plan's own end error.
+    double ta_chart = ta;
+    if (position) {
+      const Quat q0u = in.current_pose.orientation.normalized(), qfu = in.target_pose.orientation.normalized();
+      const Vec3 r_f = so3::log(q0u.conjugate() * qfu);
+      const Vec3 r_e = t.chart().rotation_basis * ce.tail<3>();
+      const double dr_end = (r_e - r_f).norm();
+      if (!(dr_end <= dr)) {
+        finding("the chart ends " + number(dr_end) + " off its rotation vector (tolerance " + number(dr) + ")", what);
+      }
+      constexpr double kChartCurvature = 1.26;
+      ta_chart += (c_h * cedd.tail<3>().norm() + kChartCurvature * ced.tail<3>().squaredNorm()) * dr_end;
+    }
+    if ((e.twist_rate.angular - in.target_twist_rate.angular).norm() > ta_chart) {
       finding("end angular twist rate " + vec(e.twist_rate.angular) + ", target " + vec(in.target_twist_rate.angular) +
-                  " (tolerance " + number(ta) + ")",
+                  " (tolerance " + number(ta_chart) + ")",
               what);
     }
   }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "softmotion/softmotion.hpp"
 
@@ -250,6 +251,75 @@ TEST(PathPlannerTest, ARunOfViaPointsMissedByRoundingEndsInStopsNotAnError) {
   }
   EXPECT_LE(path.duration(), path.duration_stop_at_via() * (1 + 1e-12));
   expect_joined_within_limits(in, path);
+}
+
+
+// fuzz_path da644cf8…: a U-turn transition whose |v| rises 2.8e-6 above the norm limit
+// for a few milliseconds after its start; the planner's norm check took 400 samples
+// (3.4 ms apart) and missed it. It is exact now (piece by piece, the roots of v·a).
+TEST(PathPlannerTest, ANormLimitedTransitionKeepsTheSpeedNormBetweenSamples) {
+  auto v3 = [](double a, double b, double c) { return Vector<Dynamic>(Vector<3>(a, b, c)); };
+  PathInput<Dynamic> in(3);
+  in.max_velocity = v3(0.00076165419659643516, 0.064283947927789173, 878.68161665032994);
+  in.max_acceleration = v3(0.59856520465385576, 0.001, 0.0011061363180661676);
+  in.max_jerk = v3(0.0027605841608014715, 1000000, 1.5376658957289195);
+  in.min_velocity = v3(-0.00076165419659643516, -0.064283947927789159, -0.0093201074677233889);
+  in.min_acceleration = v3(-0.00044502699774680592, -9.367381746285929, -0.0089730724942856371);
+  const NormLimits nl{7.6165419659643516e-05, 0.0001, 0.00027605841608014715};
+  in.norm_limits = nl;
+  in.positions = {v3(-5.7129805447713844e-05, -2.4972786390589873e-06, -5.7129805447713844e-05),
+                  v3(-0.00014965808984154755, -9.5025563032892681e-05, -0.00014965808984154755),
+                  v3(-0.00014109660642868139, -8.6464079620026519e-05, -0.00014109660642868139),
+                  v3(-0.00014188878580074016, -8.7256258992085285e-05, -0.00014188878580074016),
+                  v3(-0.00014096597042050714, -8.6333443611852251e-05, -0.00014096597042050714),
+                  v3(-0.00014096597142050713, -8.6333442611852255e-05, -0.00014096596942050714)};
+  in.stop_at = {2, 3, 4};
+  for (int k = 0; k < 5; ++k) {
+    in.segment_limits.emplace_back(SegmentLimits<Dynamic>{v3(7.6165419659643516e-05, 0.0064283947927789176, 87.868161665033),
+                                                          v3(0.059856520465385581, 0.0001, 0.00011061363180661676),
+                                                          v3(0.00027605841608014715, 100000, 0.15376658957289197)});
+  }
+  PathTrajectory<Dynamic> path;
+  ASSERT_EQ(plan_path(in, path), Result::Finished);
+  Vector<Dynamic> p(3), v(3), a(3), j(3);
+  for (int k = 0; k < path.section_count(); ++k) {
+    const Trajectory<Dynamic>& s = path.section(k);
+    for (int q = 0; q <= 20000; ++q) {
+      s.at_time(s.duration() * q / 20000, p, v, a, j);
+      ASSERT_LE(v.norm(), nl.max_velocity * (1 + 1e-9)) << "section " << k << " at " << q;
+      ASSERT_LE(a.norm(), nl.max_acceleration * (1 + 1e-9)) << "section " << k << " at " << q;
+    }
+  }
+}
+
+// fuzz_path 7f038518…: a segment of 1e4 at a norm velocity limit of 1e-3 lasts 1e7 s,
+// beyond the supported range; the transition before it is refused with ErrorOutOfRange.
+// The report names the via point (it named the transition's own target_position,
+// no field of the input).
+TEST(PathPlannerTest, AnOutOfRangeTransitionNamesItsViaPoint) {
+  auto v1 = [](double x) { return Vector<Dynamic>(Vector<1>(x)); };
+  PathInput<Dynamic> in(1);
+  in.max_velocity = v1(1);
+  in.max_acceleration = v1(0.0059466624734375133);
+  in.max_jerk = v1(1.2526380203814618);
+  in.min_velocity = v1(0);
+  in.min_acceleration = v1(-0.0059466624734375133);
+  in.norm_limits = NormLimits{0.001, 0.00059466624734375137, 0.12526380203814619};
+  in.positions = {v1(-0.010090706366004678), v1(-0.028160863484876557), v1(-0.01618156537777134),
+                  v1(9999.9838184346227)};
+  for (int k = 0; k < 3; ++k) {
+    in.segment_limits.emplace_back(
+        SegmentLimits<Dynamic>{v1(0.10000000000000001), v1(0.00059466624734375137), v1(0.12526380203814619)});
+  }
+  PathTrajectory<Dynamic> path;
+  Validation v;
+  const Result r = plan_path(in, path, &v);
+  if (r == Result::Finished) return;  // a valid path is as good an answer beyond the range
+  ASSERT_EQ(r, Result::ErrorOutOfRange);
+  EXPECT_EQ(v.field, Field::IntermediatePositions);
+  const std::string m = describe(v);
+  EXPECT_NE(m.find("intermediate_positions"), std::string::npos) << m;
+  EXPECT_NE(m.find("via point 1"), std::string::npos) << m;  // the transition at P1 is refused
 }
 
 }  // namespace

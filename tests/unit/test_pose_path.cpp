@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "softmotion/softmotion.hpp"
 #include "support/pose_checks.hpp"
@@ -130,6 +132,37 @@ TEST(PosePathTest, BadPathsAreReported) {
   limits.limits.max_angular_velocity = -1;
   EXPECT_EQ(plan_pose_path(limits, t, &v), Result::ErrorInvalidLimit);
   EXPECT_EQ(v.field, Field::AngularMaxVelocity);
+}
+
+
+// fuzz_pose 4310db07…: after a stop the next body started at the stopped point but with
+// the rounding velocity the body before it ended with (-4.3e-19 rad/s on a rotation
+// coordinate), carried over the 1.5e12-s rest of the path: 3.3e-7 rad off at the end.
+TEST(PosePathTest, AStopLeavesNoRoundingVelocityToTheNextBody) {
+  const double inf = std::numeric_limits<double>::infinity();
+  PosePathInput in;
+  in.limits.max_linear_velocity << inf, 6.3226666090359975, 0.48241529947824591;
+  in.limits.max_linear_acceleration << inf, 0.56512914747072585, 8.6007989545795542;
+  in.limits.max_linear_jerk << inf, 2.6901119377174196, 28.565907143603251;
+  in.limits.linear_norm_limits = NormLimits{2.2573417520406456, 0.002415553766353933, 252649090.17008877};
+  in.limits.max_angular_velocity = 0.0074059562104770646;
+  in.limits.max_angular_acceleration = 0.10944613739794096;
+  in.limits.max_angular_jerk = 1.6741369616630291;
+  in.corner_tolerance = 0;
+  const Eigen::Quaterniond qa(-0.087302006862683482, 0.92169593500290325, 0.28473849884682489, -0.24855371707405347);
+  const Eigen::Quaterniond qb(-0.81273383756988482, 0.44340584826099899, -0.046662820994141707, -0.3750700523018875);
+  in.poses = {Pose{Eigen::Vector3d(1e-15, 1e12, 6193.6011760384272), qa},
+              Pose{Eigen::Vector3d(1e-15, 1e12, 6193.6011760384272), qb},
+              Pose{Eigen::Vector3d(0.0011295833647249861, 0, 6193.6011760384272), qb},
+              Pose{Eigen::Vector3d(0.0011295833647249861, 1e12, 6193.6011760384272), qb}};
+  in.stop_at = {1};
+  PosePathTrajectory t;
+  ASSERT_EQ(plan_pose_path(in, t), Result::Finished);
+  const PoseState e = t.at_time(t.duration());
+  EXPECT_LT(so3::angle_between(e.pose.orientation, qb), 3e-8);
+  for (int k = 1; k < t.coordinates().section_count(); ++k) {
+    for (int i = 3; i < 6; ++i) EXPECT_EQ(t.coordinates().section(k).profile(i).start_state().velocity, 0.0) << k << " " << i;
+  }
 }
 
 }  // namespace

@@ -489,5 +489,87 @@ TEST(PosePlannerRegression, AngularTargetsThatCannotBeReachedOrHeldAreRefused) {
   EXPECT_LT((e.twist_rate.angular - in.target_twist_rate.angular).norm(), 1e-8) << describe_pose_input(in);
 }
 
+
+// fuzz_pose b7b332ba…: the first allocation's plan finishes (uncertified); a later one,
+// with smaller shares, makes the translation last 14069 s, beyond the supported 1e4 s,
+// and the solver refuses to stretch a rotation coordinate to it. That failure used to
+// be the answer (ErrorOutOfRange, for an input whose first chart problem lies inside
+// the range, with the message "the motion for  = 0").
+TEST(PosePlannerTest, ALaterAllocationThatFailsKeepsTheFinishedPlan) {
+  PoseInput in;
+  in.current_pose.position << -0.001, 0, 0;
+  in.current_twist.linear << 1e-15, 0, 0;
+  in.current_twist.angular << 0, 641.39878508143886, 0;
+  in.current_twist_rate.linear << -1e-15, 0, 0;
+  in.current_twist_rate.angular << 0, 196628.64531129634, 0;
+  in.target_pose.position << -0.001, 846.7964903453136, 0;
+  in.target_pose.orientation = Eigen::Quaterniond(1, 0, -3.6369924366803806e-13, 3.4310765097166963e-13);
+  in.limits.max_linear_velocity << 3.3902814382207627, 3.3902814382207627, 0.17205224117581322;
+  in.limits.max_linear_acceleration << 6.1305983088230516, 6.1305983088230516, 0.324791373759164;
+  in.limits.max_linear_jerk << 1.0000000000000004, 1.0000000000000004, 0.96077119523492915;
+  in.limits.linear_norm_limits = NormLimits{25.808615404180713, 25.808615404180713, 762.69858590234355};
+  in.limits.max_angular_velocity = 1068.9979751357314;
+  in.limits.max_angular_acceleration = 327714.40885216056;
+  in.limits.max_angular_jerk = 4230265.1533233533;
+  PoseTrajectory t;
+  Validation v;
+  ASSERT_EQ(plan_pose(in, t, &v), Result::Finished) << describe(v);
+  EXPECT_LE(t.duration(), 1e4);
+  const PoseState e = t.at_time(t.duration());
+  EXPECT_LT((e.pose.position - in.target_pose.position).norm(), 1e-6);
+  EXPECT_LT(so3::angle_between(e.pose.orientation, in.target_pose.orientation), 1e-7);
+}
+
+// A refusal of the chart problem names the pose field its coordinate belongs to, and
+// the message names it (it named no field: "the motion for  = 0 lies beyond ...").
+TEST(PosePlannerTest, AChartFailureNamesItsPoseField) {
+  const Validation rot = detail::chart_failure(Result::ErrorOutOfRange,
+                                               Validation{Result::ErrorOutOfRange, Field::TargetPosition, 3, 0.0, 0.0});
+  EXPECT_EQ(rot.field, Field::TargetOrientation);
+  EXPECT_EQ(rot.axis, -1);
+  const std::string m = describe(rot);
+  EXPECT_NE(m.find("target_pose.orientation"), std::string::npos) << m;
+  EXPECT_EQ(m.find(" = "), std::string::npos) << m;
+  EXPECT_EQ(detail::chart_failure(Result::ErrorOutOfRange,
+                                  Validation{Result::ErrorOutOfRange, Field::CurrentAcceleration, 1, 0.0, 0.0})
+                .field,
+            Field::CurrentTwistRateLinear);
+  const std::string none = describe(Validation{Result::ErrorOutOfRange, Field::None, -1, 0.0, 0.0});
+  EXPECT_EQ(none.find("for "), std::string::npos) << none;
+}
+
+// fuzz_pose 57d4c520…: the chart zeroed a start angular acceleration component of
+// 5e-11 rad/s² as "rounding", measured against the chart's target acceleration
+// r̈_f = 2129 (from |ṙ_f| = 86 through the Jacobian term; |α_f| = 0.019): the motion
+// started 7e-12 rad/s² off its current twist rate. Each vector is now its own scale.
+TEST(PosePlannerTest, ASmallStartTwistRateIsNotRoundedAwayBesideLargeChartTargets) {
+  const double inf = std::numeric_limits<double>::infinity();
+  PoseInput in;
+  in.current_pose.position.setConstant(1e-15);
+  in.current_pose.orientation =
+      Eigen::Quaterniond(-0.37174803446018445, -0.51166727360169284, -0.45529649865501459, -0.62666186920259026);
+  in.current_twist.angular << -1.4444784635972274e-07, -1.4616899059682617e-07, -1.4444784635972274e-07;
+  in.current_twist_rate.angular << 3.8182801952034762e-11, -4.6957326404147962e-11, -4.6980266337356107e-11;
+  in.target_pose.position << 1e-15, 1584.893192461114, 1e-15;
+  in.target_pose.orientation =
+      Eigen::Quaterniond(-0.37174803446018445, -0.51166727360169284, 0.030366461826996642, 0.77400121317483062);
+  in.target_twist.linear << -145.02383074058224, -137.06173807247188, 0;
+  in.target_twist.angular << 0, 62.93610315920845, 0;
+  in.target_twist_rate.linear << 178.66997881624152, -176.20058099978385, 0;
+  in.target_twist_rate.angular << 0.019229196991899053, 0, 0;
+  in.limits.max_linear_velocity.setConstant(inf);
+  in.limits.max_linear_acceleration.setConstant(inf);
+  in.limits.max_linear_jerk.setConstant(inf);
+  in.limits.linear_norm_limits = NormLimits{251.18864315095772, 251.18864315095772, 15855.615597526939};
+  in.limits.max_angular_velocity = 251.18864315095772;
+  in.limits.max_angular_acceleration = 0.076616331764597784;
+  in.limits.max_angular_jerk = 0.32540818558215784;
+  PoseTrajectory t;
+  ASSERT_EQ(plan_pose(in, t), Result::Finished);
+  const PoseState s0 = t.at_time(0);
+  EXPECT_LT((s0.twist_rate.angular - in.current_twist_rate.angular).norm(), 1e-20);
+  EXPECT_LT((s0.twist.angular - in.current_twist.angular).norm(), 1e-20);
+}
+
 }  // namespace
 }  // namespace softmotion::testing

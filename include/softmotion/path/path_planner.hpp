@@ -20,6 +20,7 @@
 #include <limits>
 #include <vector>
 
+#include "softmotion/detail/roots.hpp"
 #include "softmotion/path/path_trajectory.hpp"
 #include "softmotion/sync/synchronizer.hpp"
 
@@ -222,16 +223,47 @@ double closest_approach(const Trajectory<N>& t, const Vector<N>& P) {
   return best;
 }
 
-// Largest |v|, |a|, |j| over a trajectory (sampled densely; every phase border too).
+// Whether |v|, |a|, |j| of a trajectory stay within the norm limits, exactly: between
+// the merged phase borders of all axes every axis has constant jerk, so |j| is
+// constant, |a|² a convex quadratic (largest at a piece end) and |v|² a quartic whose
+// interior maxima are roots of d|v|²/dτ / 2 = v(τ)·a(τ), a cubic (as in
+// detail/pose_extrema.hpp). This used to take 400 samples, which missed a bulge of
+// |v| 2.8e-6 above the norm limit lasting a few ms at the start of a 1.37-s U-turn
+// transition (fuzz_path da644cf8…: per-axis limits let one axis speed up before it
+// turns; the samples 3.4 ms apart saw the limit at τ = 0 and less after).
 template <int N>
 bool within_norms(const Trajectory<N>& t, const NormLimits& nl) {
-  Vector<N> p = Vector<N>::Zero(t.axes()), v = p, a = p, j = p;
-  constexpr int kSamples = 400;
-  for (int k = 0; k <= kSamples; ++k) {
-    t.at_time(t.duration() * k / kSamples, p, v, a, j);
-    if (v.norm() > nl.max_velocity * (1 + 1e-9) || a.norm() > nl.max_acceleration * (1 + 1e-9) ||
-        j.norm() > nl.max_jerk * (1 + 1e-9)) {
-      return false;
+  const int n = t.axes();
+  const double T = t.duration();
+  std::vector<double> cuts{0.0, T};
+  for (int i = 0; i < n; ++i) {
+    const Profile& p = t.profile(i);
+    for (int k = 1; k < p.phase_count(); ++k) {
+      const double s = p.phase_start_time(k);
+      if (s > 0 && s < T) cuts.push_back(s);
+    }
+  }
+  std::sort(cuts.begin(), cuts.end());
+  const double kv = nl.max_velocity * (1 + 1e-9), ka = nl.max_acceleration * (1 + 1e-9), kj = nl.max_jerk * (1 + 1e-9);
+  Vector<N> v = Vector<N>::Zero(n), a = v, j = v;
+  auto speed_at = [&](double tau) { return (v + tau * (a + 0.5 * tau * j)).norm(); };
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double t0 = cuts[k], h = cuts[k + 1] - t0;
+    if (!(h > 0)) continue;
+    for (int i = 0; i < n; ++i) {
+      // The jerk of the phase containing t0: no border of this axis lies inside the piece.
+      const Sample x = t.profile(i).at_time(t0);
+      v[i] = x.velocity;
+      a[i] = x.acceleration;
+      j[i] = x.jerk;
+    }
+    if (j.norm() > kj || a.norm() > ka || (a + h * j).norm() > ka) return false;
+    if (speed_at(0) > kv || speed_at(h) > kv) return false;
+    const double c[4] = {0.5 * j.squaredNorm(), 1.5 * a.dot(j), a.squaredNorm() + v.dot(j), v.dot(a)};
+    double r[3];
+    const int m = roots_in_interval(c, 3, 0.0, h, r);
+    for (int q = 0; q < m; ++q) {
+      if (speed_at(r[q]) > kv) return false;
     }
   }
   return true;
@@ -501,7 +533,15 @@ template <int N>
     detail::phase_ranges(s, a_end, c_end);
     const int first = start_stop ? 0 : a_end;
     const int last = end_stop ? s.line.phase_count() : c_end;
-    if (start_stop) p = s.from;  // a stop is exactly at the point
+    if (start_stop) {
+      // A stop is exactly at the point, and at rest: the body before it ends with the
+      // rounding of its velocity and acceleration (-4.3e-19 on a rotation coordinate of
+      // a pose path, fuzz_pose 4310db07…), which the next body would otherwise carry on
+      // for its whole duration (7.7e11 s there: 3.3e-7 rad off at the end).
+      p = s.from;
+      vel.setZero();
+      acc.setZero();
+    }
     if (last > first || k == 0) {
       Trajectory<N> body = make_trajectory<N>(n);
       detail::line_part(s, first, last, p, vel, acc, body);
@@ -533,7 +573,12 @@ template <int N>
       const Result r = calculate(ti, t, &tv);
       ti.minimum_duration = 0;
       if (r == Result::ErrorOutOfRange) {
-        if (details) *details = tv;
+        // Named by the via point whose transition it is (the transition's own
+        // target_position is no field of the input: "the motion for target_position =
+        // 3.37" named none the caller gave).
+        if (details) {
+          *details = Validation{r, Field::IntermediatePositions, tv.axis, static_cast<double>(index[static_cast<std::size_t>(k + 1)]), 0.0};
+        }
         return r;
       }
       if (r != Result::Finished) {

@@ -92,12 +92,16 @@ inline void hold_idle_axes(Input<6>& six) noexcept {
 }
 
 /// Set to exactly zero the chart components that are rounding errors of projecting
-/// the group's vectors onto its basis (below 1e-14 of the largest of them).
+/// the group's vectors onto its basis: below 1e-14 of the largest component of the
+/// same vector (the rounding of Bᵀx is a few ulps of |x|, whatever the other vectors
+/// are). The scale used to be the largest component of the whole group, which mixes
+/// velocities with accelerations and the user's start with chart targets: a start
+/// angular acceleration of 5e-11 rad/s² was zeroed because the chart's target
+/// acceleration r̈_f = J⁻¹(α_f − H[ṙ_f, ṙ_f]) is 2129 (|α_f| = 0.019, |ṙ_f| = 86), and
+/// the motion started 7e-12 rad/s² off its current twist rate (fuzz_pose 57d4c520…).
 inline void snap_rounding(Eigen::Vector3d* const (&v)[5]) noexcept {
-  double scale = 0.0;
-  for (const Eigen::Vector3d* x : v) scale = std::fmax(scale, x->cwiseAbs().maxCoeff());
-  const double tiny = 1e-14 * scale;
   for (Eigen::Vector3d* x : v) {
+    const double tiny = 1e-14 * x->cwiseAbs().maxCoeff();
     for (int i = 0; i < 3; ++i) {
       if (std::fabs((*x)[i]) <= tiny) (*x)[i] = 0.0;
     }
@@ -390,6 +394,32 @@ inline void pin_velocity_target(const PoseInput& in, const PosePlanInfo& info, I
 /// when the start fits it); then smaller shares.
 inline constexpr double kSpreads[] = {1.0, 0.0, 0.7, 0.5, 0.35};
 
+/// The pose field a failure of the chart problem's coordinate `axis` (0-2 the
+/// translation, 3-5 the rotation vector) on the solver field `f` belongs to. The chart
+/// axes are not world axes, so the field is named as a whole (axis -1).
+inline Field chart_field(Field f, int axis) noexcept {
+  const bool rot = axis >= 3;
+  switch (f) {
+    case Field::CurrentPosition: return rot ? Field::CurrentOrientation : Field::CurrentPosePosition;
+    case Field::TargetPosition: return rot ? Field::TargetOrientation : Field::TargetPosePosition;
+    case Field::CurrentVelocity: return rot ? Field::CurrentTwistAngular : Field::CurrentTwistLinear;
+    case Field::CurrentAcceleration: return rot ? Field::CurrentTwistRateAngular : Field::CurrentTwistRateLinear;
+    case Field::TargetVelocity: return rot ? Field::TargetTwistAngular : Field::TargetTwistLinear;
+    case Field::TargetAcceleration: return rot ? Field::TargetTwistRateAngular : Field::TargetTwistRateLinear;
+    case Field::MinimumDuration:
+    case Field::Duration: return Field::MinimumDuration;
+    default: return Field::None;
+  }
+}
+
+/// The report of a chart problem the solver refused, in pose terms: the pose field the
+/// failing chart coordinate belongs to (describe() then says "the motion for
+/// target_pose.orientation lies beyond the supported range"; it used to say "the
+/// motion for  = 0", naming no field, fuzz_pose). Value and bound are the solver's.
+inline Validation chart_failure(Result r, const Validation& inner) noexcept {
+  return Validation{r, chart_field(inner.field, inner.axis), -1, inner.value, inner.bound};
+}
+
 
 }  // namespace detail
 
@@ -417,6 +447,16 @@ inline constexpr double kSpreads[] = {1.0, 0.0, 0.7, 0.5, 0.35};
     detail::fixed_axis_problem(input, info, six);
     r = calculate(six, coordinates, &inner);
   } else {
+    // The allocations in turn until one is certified. A later allocation that fails
+    // (smaller shares make the slowest coordinate slower: fuzz_pose b7b332ba…, whose
+    // translation takes 4925 s at spread 1 and 14069 s at spread 0.35, beyond the
+    // supported 1e4 s, so that the solver refuses to stretch a rotation coordinate to
+    // it) does not undo an earlier one that finished: that plan, uncertified, is the
+    // answer (as in PoseOnlineGenerator). The answer used to be the last failure,
+    // ErrorOutOfRange, for an input whose first chart problem lies inside the range.
+    Trajectory<6> kept;
+    detail::PosePlanInfo kept_info;
+    bool have_kept = false;
     for (const double spread : detail::kSpreads) {
       const bool fits = detail::rotation_vector_problem(input, info, six, spread);
       if (spread == 0 && !fits) continue;  // the exact split needs a start inside the budget
@@ -424,15 +464,26 @@ inline constexpr double kSpreads[] = {1.0, 0.0, 0.7, 0.5, 0.35};
       if (r == Result::Finished && input.control_interface == ControlInterface::Velocity) {
         detail::pin_velocity_target(input, info, six, coordinates);
       }
-      if (r != Result::Finished) break;
+      if (r != Result::Finished) {
+        if (have_kept) {
+          coordinates = kept;
+          info = kept_info;
+          r = Result::Finished;
+        }
+        break;
+      }
       detail::certify(input.limits, coordinates, info);
       if (info.certified) break;
+      kept = coordinates;
+      kept_info = info;
+      have_kept = true;
     }
   }
   if (r != Result::Finished) {
-    // The chart problem is built valid; a failure here is the solver's (e.g.
-    // ErrorNoSolution, a bug to report) and is reported without a pose field.
-    if (details) *details = Validation{r, Field::None, -1, inner.value, inner.bound};
+    // The chart problem is built valid; a failure here is the solver's (beyond the
+    // supported range, or ErrorNoSolution, a bug to report), reported on the pose
+    // field its chart coordinate belongs to.
+    if (details) *details = detail::chart_failure(r, inner);
     return r;
   }
   if (info.method == PoseMethod::FixedAxis) detail::certify(input.limits, coordinates, info);
