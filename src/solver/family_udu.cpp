@@ -36,18 +36,24 @@ void set_affine(const double (&a)[N], const double (&b)[N][2], double* alpha, do
 }
 
 // A jerk ramp jk from a_s to a_e that a hold at a_e follows. When it crosses zero
-// it is stored as two phases, to a = 0 and from there, of durations -a_s/jk and
-// a_e/jk, as the rest-to-rest closed form stores it: one phase (a_e - a_s)/jk
-// carries the absolute rounding of its whole length, and the hold turns the
-// acceleration that leaves into a velocity error. Fuzzing: a ramp from a peak of
-// 3.1e4 down to a_min = -0.147 at a jerk of 1e9 ended 7e-12 off a_min (the
-// rounding of 31139.38 alone is 3.6e-12), the hold of 6.6 s that followed put the
-// velocity 3e-11 below a forward-only axis's v_min = 0 where it should end
-// 1.1e-11 above it, and the enumeration rejected the time-optimal candidate. The
-// part from a = 0 ends within an ulp of a_e; the part to zero ends within the snap
-// of accumulate_acceleration.
+// from a start much larger than its end it is stored as two phases, to a = 0 and
+// from there, of durations -a_s/jk and a_e/jk, as the rest-to-rest closed form
+// stores it: one phase (a_e - a_s)/jk carries the absolute rounding of its whole
+// length, an ulp of a_s, and the hold turns the acceleration that leaves into a
+// velocity error. Fuzzing: a ramp from a peak of 3.1e4 down to a_min = -0.147 at a
+// jerk of 1e9 ended 7e-12 off a_min (the rounding of 31139.38 alone is 3.6e-12),
+// the hold of 6.6 s that followed put the velocity 3e-11 below a forward-only
+// axis's v_min = 0 where it should end 1.1e-11 above it, and the enumeration
+// rejected the time-optimal candidate. The part from a = 0 ends within an ulp of
+// a_e; the part to zero ends within the snap of accumulate_acceleration. Up to
+// |a_s| = 16 |a_e| the single phase ends within 17 ulps of a_e, as close as the
+// snap itself, and the extra phase (a tenth of a general solve's candidates carry
+// such a ramp) is not worth its cost.
+bool split_ramp_into_hold(double a_s, double a_e) noexcept {
+  return ((a_s < 0 && a_e > 0) || (a_s > 0 && a_e < 0)) && std::fabs(a_s) > 16 * std::fabs(a_e);
+}
 void push_ramp_into_hold(Candidate& c, double a_s, double a_e, double jk) noexcept {
-  if ((a_s < 0 && a_e > 0) || (a_s > 0 && a_e < 0)) {
+  if (split_ramp_into_hold(a_s, a_e)) {
     c.push(-a_s / jk, jk);
     c.push(a_e / jk, jk);
   } else {
@@ -236,7 +242,7 @@ void none_fixed(const Problem1& q, double T, const Tolerances& tol, bool mirrore
 void make_acc0(Candidate& c, const Problem1& q, double t2, double aQ) noexcept {
   c.n = 0;
   c.family = Family::UduAcc0;
-  push_ramp_into_hold(c, q.a0, q.a_max, q.j);  // two phases when a0 < 0
+  push_ramp_into_hold(c, q.a0, q.a_max, q.j);  // two phases when a0 << 0
   c.push(t2, 0.0);
   c.push((q.a_max - aQ) / q.j, -q.j);
   c.push((q.af - aQ) / q.j, q.j);
@@ -323,7 +329,7 @@ void make_acc1(Candidate& c, const Problem1& q, double aP, double t4) noexcept {
   c.n = 0;
   c.family = Family::UduAcc1;
   c.push((aP - q.a0) / q.j, q.j);
-  push_ramp_into_hold(c, aP, q.a_min, -q.j);  // two phases when aP > 0
+  push_ramp_into_hold(c, aP, q.a_min, -q.j);  // two phases when aP >> 0
   c.push(t4, 0.0);
   c.push((q.af - q.a_min) / q.j, q.j);
 }
@@ -406,22 +412,38 @@ void acc1_fixed(const Problem1& q, double T, const Tolerances& tol, bool mirrore
 void make_acc0_acc1(Candidate& c, const Problem1& q, double t2, double t4) noexcept {
   c.n = 0;
   c.family = Family::UduAcc0Acc1;
-  push_ramp_into_hold(c, q.a0, q.a_max, q.j);      // two phases when a0 < 0
+  push_ramp_into_hold(c, q.a0, q.a_max, q.j);      // two phases when a0 << 0
   c.push(t2, 0.0);
-  push_ramp_into_hold(c, q.a_max, q.a_min, -q.j);  // always two phases
+  push_ramp_into_hold(c, q.a_max, q.a_min, -q.j);  // two phases when a_max >> -a_min
   c.push(t4, 0.0);
   c.push((q.af - q.a_min) / q.j, q.j);
 }
 
-void acc0_acc1_affine(const Problem1& q, const Candidate& c, double* alpha, double (*B)[2]) noexcept {
+void acc0_acc1_affine(const Problem1& q, const Candidate&, double* alpha, double (*B)[2]) noexcept {
+  // The layout make_acc0_acc1 chose: either ramp into a hold may be split at a = 0.
   const double j = q.j, A = q.a_max, An = q.a_min;
-  if (c.n == 7) {  // both ramps into the holds split at a = 0
-    set_affine({-q.a0 / j, A / j, 0.0, A / j, -An / j, 0.0, (q.af - An) / j},
-               {{0, 0}, {0, 0}, {1, 0}, {0, 0}, {0, 0}, {0, 1}, {0, 0}}, alpha, B);
-  } else {  // the ramp from a_max to a_min split
-    set_affine({(A - q.a0) / j, 0.0, A / j, -An / j, 0.0, (q.af - An) / j},
-               {{0, 0}, {1, 0}, {0, 0}, {0, 0}, {0, 1}, {0, 0}}, alpha, B);
+  int n = 0;
+  auto phase = [&](double a, double b0, double b1) {
+    alpha[n] = a;
+    B[n][0] = b0;
+    B[n][1] = b1;
+    ++n;
+  };
+  if (split_ramp_into_hold(q.a0, A)) {
+    phase(-q.a0 / j, 0, 0);
+    phase(A / j, 0, 0);
+  } else {
+    phase((A - q.a0) / j, 0, 0);
   }
+  phase(0.0, 1, 0);  // t2
+  if (split_ramp_into_hold(A, An)) {
+    phase(A / j, 0, 0);
+    phase(-An / j, 0, 0);
+  } else {
+    phase((A - An) / j, 0, 0);
+  }
+  phase(0.0, 0, 1);  // t4
+  phase((q.af - An) / j, 0, 0);
 }
 
 void acc0_acc1_step1(const Problem1& q, const Tolerances& tol, bool mirrored, double t_bound,

@@ -306,6 +306,53 @@ bool feasible_after_brake(const Prepared& pr, double T) noexcept {
   return pr.q.D >= lo.end_p - strict && pr.q.D <= hi.end_p + strict;
 }
 
+namespace {
+// A forward-only axis's stop-and-go candidates (sorted_candidates). Out of line:
+// only such axes pay for its pulses and candidates on the stack.
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+void add_stop_and_go(const Prepared& pr, CandidateList& list) noexcept {
+  const Problem1& q = pr.q;
+  // A forward-only axis whose target lies within the position tolerance of where
+  // stopping leaves it: the stop-and-go motion (the cruise at v_min = 0 for no
+  // time) is a valid profile, and step 2 takes it at every T from its duration on
+  // (slow_cruise_within_limits), but the cruise family skips a cruise at rest and
+  // the exact families solve for D itself, which may need a dip 1e-8 below v = 0
+  // (allowed by a velocity tolerance scaled by v_max = 3.8e5) and come later:
+  // the set began at that later duration, or said nothing of the gap between the
+  // exact optimum and the stop-and-go motion, where nothing reaches the target
+  // (fuzzing: both directions of disagreement with step 2).
+  // The direct velocity pulse too, when it ends within the tolerance: it is then
+  // shorter than any profile, and the stop-and-go candidate must not hide it
+  // from step 1 (which otherwise takes it only when no candidate is found).
+  Pulse p1, p2;
+  velocity_pulse(q.a0, q.v0, 0.0, 0.0, q.a_max, q.a_min, q.j, p1);
+  velocity_pulse(0.0, 0.0, q.af, q.vf, q.a_max, q.a_min, q.j, p2);
+  if (std::fabs(p1.displacement + p2.displacement - q.D) <= pr.tol.p) {
+    Candidate stop;
+    stop.n = 0;
+    stop.family = Family::CruiseMin;
+    for (int i = 0; i < 3; ++i) stop.push(p1.t[i], p1.jerk[i]);
+    stop.push(0.0, 0.0);
+    for (int i = 0; i < 3; ++i) stop.push(p2.t[i], p2.jerk[i]);
+    if (is_valid(stop, q, pr.tol)) {
+      list.add(stop);
+      Pulse direct;
+      velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, direct);
+      if (std::fabs(direct.displacement - q.D) <= pr.tol.p) {
+        Candidate c;
+        c.n = 0;
+        c.family = Family::Velocity;
+        for (int i = 0; i < 3; ++i) c.push(direct.t[i], direct.jerk[i]);
+        if (is_valid(c, q, pr.tol)) list.add(c);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 int sorted_candidates(const Prepared& pr, CandidateList& list, Types types, bool best_only) noexcept {
   const Problem1& q = pr.q;
   list.n = 0;
@@ -317,43 +364,7 @@ int sorted_candidates(const Prepared& pr, CandidateList& list, Types types, bool
     zero.end_a = q.a0;
     list.add(zero);
   }
-  if (q.v_min == 0) {
-    // A forward-only axis whose target lies within the position tolerance of where
-    // stopping leaves it: the stop-and-go motion (the cruise at v_min = 0 for no
-    // time) is a valid profile, and step 2 takes it at every T from its duration on
-    // (slow_cruise_within_limits), but the cruise family skips a cruise at rest and
-    // the exact families solve for D itself, which may need a dip 1e-8 below v = 0
-    // (allowed by a velocity tolerance scaled by v_max = 3.8e5) and come later:
-    // the set began at that later duration, or said nothing of the gap between the
-    // exact optimum and the stop-and-go motion, where nothing reaches the target
-    // (fuzzing: both directions of disagreement with step 2).
-    // The direct velocity pulse too, when it ends within the tolerance: it is then
-    // shorter than any profile, and the stop-and-go candidate must not hide it
-    // from step 1 (which otherwise takes it only when no candidate is found).
-    Pulse p1, p2;
-    velocity_pulse(q.a0, q.v0, 0.0, 0.0, q.a_max, q.a_min, q.j, p1);
-    velocity_pulse(0.0, 0.0, q.af, q.vf, q.a_max, q.a_min, q.j, p2);
-    if (std::fabs(p1.displacement + p2.displacement - q.D) <= pr.tol.p) {
-      Candidate stop;
-      stop.n = 0;
-      stop.family = Family::CruiseMin;
-      for (int i = 0; i < 3; ++i) stop.push(p1.t[i], p1.jerk[i]);
-      stop.push(0.0, 0.0);
-      for (int i = 0; i < 3; ++i) stop.push(p2.t[i], p2.jerk[i]);
-      if (is_valid(stop, q, pr.tol)) {
-        list.add(stop);
-        Pulse direct;
-        velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, direct);
-        if (std::fabs(direct.displacement - q.D) <= pr.tol.p) {
-          Candidate c;
-          c.n = 0;
-          c.family = Family::Velocity;
-          for (int i = 0; i < 3; ++i) c.push(direct.t[i], direct.jerk[i]);
-          if (is_valid(c, q, pr.tol)) list.add(c);
-        }
-      }
-    }
-  }
+  if (q.v_min == 0) add_stop_and_go(pr, list);
   position_candidates(q, pr.tol, list, types);
   if (best_only) {
     // The time-optimal profile alone: one pass and at most one copy (a candidate
