@@ -108,6 +108,22 @@ template <int N>
   return r;
 }
 
+// f and f' at x, and the bracket [lo, hi] (f(lo) = flo) narrowed to the side x is
+// on; true when x is a root.
+template <int N>
+inline bool evaluate_and_narrow(const double* c, double x, double& lo, double& hi, double& flo, double& f,
+                                double& df) noexcept {
+  eval2<N>(c, x, f, df);
+  if (f == 0.0) return true;
+  if ((f < 0.0) == (flo < 0.0)) {
+    lo = x;
+    flo = f;
+  } else {
+    hi = x;
+  }
+  return false;
+}
+
 // The continuation of refine() after kNewtonSteps Newton steps without convergence.
 // Newton approaches a root from one side and only steps out of the bracket near
 // it, so far from every root of f it keeps inside and converges linearly: where
@@ -123,14 +139,7 @@ template <int N>
   double last_step = hi - lo;
   for (int it = 0; it < 2200; ++it) {
     double f, df;
-    eval2<N>(c, x, f, df);
-    if (f == 0.0) return x;
-    if ((f < 0.0) == (flo < 0.0)) {
-      lo = x;
-      flo = f;
-    } else {
-      hi = x;
-    }
+    if (evaluate_and_narrow<N>(c, x, lo, hi, flo, f, df)) return x;
     if (hi - lo <= 4e-16 * std::fabs(x) + 1e-300) return x;
     double next = (df != 0.0) ? x - f / df : 0.5 * (lo + hi);
     if (std::fabs(next - x) <= 4e-16 * std::fabs(x)) return next >= lo && next <= hi ? next : x;
@@ -150,14 +159,7 @@ template <int N>
 [[nodiscard]] inline double refine(const double* c, double lo, double hi, double flo, double x) noexcept {
   for (int it = 0; it < kNewtonSteps; ++it) {
     double f, df;
-    eval2<N>(c, x, f, df);
-    if (f == 0.0) return x;
-    if ((f < 0.0) == (flo < 0.0)) {
-      lo = x;
-      flo = f;
-    } else {
-      hi = x;
-    }
+    if (evaluate_and_narrow<N>(c, x, lo, hi, flo, f, df)) return x;
     double next = (df != 0.0) ? x - f / df : 0.5 * (lo + hi);
     // Converged: the Newton correction is below the rounding of x. Tested before
     // the safeguard because x has usually just become a bracket end (Newton
