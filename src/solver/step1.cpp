@@ -306,6 +306,13 @@ int detail::blocked_stretch_kept(const PreparedAxis& prepared, double duration, 
   if (r == 1) {
     stretch.lo += pr.brake.duration;
     stretch.hi += pr.brake.duration;
+    // The shift by the brake rounds: T - b, tested after the brake, can lie an ulp
+    // inside a stretch whose end, shifted back, is T itself. The caller then moved T
+    // to that end, was told again that T is blocked, and never moved it (the long
+    // sweep: a 7-axis calculation answered ErrorNoSolution at T = 16.2166 s, the end
+    // of one axis's stretch, where step 2 succeeds). Only a T strictly inside the
+    // shifted stretch is blocked.
+    if (!(duration > stretch.lo && duration < stretch.hi)) return 0;
   }
   return r;
 }

@@ -128,6 +128,37 @@ TEST(SynchronizerTest, AMovingStartAtItsRestingTargetIsBlockedAfterItsHold) {
   EXPECT_FALSE(t1.has_duration_set(0));
 }
 
+TEST(SynchronizerTest, AStretchEndingAtTheCommonDurationDoesNotBlockIt) {
+  // The long sweep (7 axes, seed 20261273516739 case 8133481): axis 3 is blocked on
+  // (2.909, 16.2166) s. Its blocked stretch is computed after its brake and shifted
+  // by the brake's duration, which rounds: at T = 16.2166 s, the stretch's end,
+  // T - brake fell an ulp inside the stretch, so T was reported blocked again and
+  // never moved, and calculate() answered ErrorNoSolution where every axis's step 2
+  // succeeds (detail::blocked_stretch_kept now reports only a T strictly inside).
+  const double rows[7][11] = {
+      {3.1317254049917898,-0.50874951248016509,-1.1069584140381248,3.0496735427281996,0.3681965207943243,-0.48400059647018145,0.73866952509805639,-0.73866952509805639,1.5273496218338267,-1.5273496218338267,1.6954860291771361},
+      {0.35651501305139988,3.851340675871799,-0.15618331306878863,1.0360924960853932,1.1066816229744796,1.0838481210829494,1.7290806453617862,-1.5214794283053492,1.8460162505099338,-1.1346999277386487,1.6741573140808024},
+      {3.2821205559598319,2.6148337423975088,-1.0194783021776497,-3.6645025758928833,1.8568805139147684,0.10129100007056469,1.9823830087814409,-1.9823830087814409,0.92507656231051705,-0.92507656231051705,1.3395437901887703},
+      {3.0374290399213475,-1.8262882969931411,-1.0117800418388998,-2.5989458156822955,-1.7348954051394825,0.4501584843000046,1.8202945263781387,-1.8202945263781387,0.51312779944888043,-0.51312779944888043,1.4068364923365},
+      {-2.9816662416749233,0.083812230090347217,1.760154743477194,2.7294781956131962,0.040295329149698356,-0.86703587620415445,0.6583400897649101,-0.6583400897649101,1.4717725574291152,-1.4717725574291152,0.96249243486351399},
+      {2.1406567874938833,-0.97548717406709695,-1.1678120019605744,0.57939519749134849,0.81545190321646932,-0.50241681756259648,1.8979707377068833,-1.8979707377068833,0.55948216132756512,-0.55948216132756512,1.7950476845829999},
+      {2.1699474910135166,-2.0679905493908235,-0.94577340532365284,-0.89010807659885494,1.5377011804781762,-0.76310703420966308,1.8037729514730585,-1.8037729514730585,1.0410685268160438,-1.0410685268160438,1.7680789566732114},
+  };
+  Input<7> in;
+  for (int i = 0; i < 7; ++i) {
+    const double* x = rows[i];
+    testing::set_axis(in, i, AxisProblem{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, {x[6], x[7], x[8], x[9], x[10]}});
+  }
+  for (DurationSets sets : {DurationSets::AsNeeded, DurationSets::All}) {
+    in.duration_sets = sets;
+    Trajectory<7> t;
+    Validation v;
+    ASSERT_EQ(calculate(in, t, &v), Result::Finished) << describe(v);
+    EXPECT_EQ(t.duration(), 16.216576274696134);
+    for (int i = 0; i < 7; ++i) EXPECT_TRUE(testing::ProfileIsValid(t.profile(i), detail::axis_problem(in, i)));
+  }
+}
+
 TEST(SynchronizerTest, DurationSetsAreComputedWhenNeededOrWhenAskedFor) {
   // X of the paper's §IV-C transition (optimum 0.833 s, blocked (1.051, 5/3)); Y a
   // move whose optimum (0.852 s) is longer, so step 2 tries X first (most stretched
