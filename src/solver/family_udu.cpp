@@ -143,8 +143,12 @@ void emit_step1(Candidate& c, const Problem1& q, const Tolerances& tol, bool mir
     // that the family had solved with it came out 1.05e-5 s short: the duration-set
     // path answered 1.05e-5 s faster than the time-optimal type alone. Such a
     // candidate is kept only when the clamp moved its end state by rounding.
+    // (Holds only: a ramp a hair negative is a start or target acceleration that
+    // lies beyond its limit within the tolerance, a = 1.00027e-3 against a_max = 1e-3
+    // where a_min = -1e6 sets the scale, and dropping that candidate left the
+    // enumeration with a 5e13-s cruise: fuzzing.)
     bool clamped = false;
-    for (int i = 0; i < c.n; ++i) clamped = clamped || c.t[i] < 0;
+    for (int i = 0; i < c.n; ++i) clamped = clamped || (c.t[i] < 0 && c.jerk[i] == 0);
     if (!is_valid(c, q, tol)) return;
     if (clamped && !ends_within_rounding(c, q, tol)) return;
   }

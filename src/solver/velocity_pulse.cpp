@@ -55,7 +55,13 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
     if (peak < ae && ae <= on_limit) peak = ae;
     hold = (dvs - (2 * peak * peak - as * as - ae * ae) * half_ij) / peak;
   }
-  out.t[0] = (peak - as) * ij;
+  // A start beyond the limit by less than the tolerance (a = 1.00027e-3 against
+  // a_max = 1e-3 where a_min = -1e6 sets the scale) ramps down to the peak: with the
+  // ramp up of a negative length, dropped by the profile, the hold ran at a_s
+  // instead, and 927 s of it ended 2.5e-4 off the target velocity (fuzzing).
+  const double rise = peak - as;
+  out.t[0] = std::fabs(rise) * ij;
+  out.jerk[0] = rise >= 0 ? s * j : -s * j;
   out.t[1] = hold > 0 ? hold : 0;
   // The last ramp starts from the acceleration the first one reaches as the phases
   // are integrated (core/integrate.hpp), not from the ideal peak: a ramp from
@@ -67,9 +73,8 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   // lands within an ulp or two of its own size, which accumulate_acceleration snaps
   // to a = 0. (s · accumulate_acceleration(a_s, t, s j) is the mirrored value
   // exactly: the snap is symmetric.)
-  const double reached = out.t[0] > 0 ? s * accumulate_acceleration(a_s, out.t[0], s * j) : as;
+  const double reached = out.t[0] > 0 ? s * accumulate_acceleration(a_s, out.t[0], out.jerk[0]) : as;
   out.t[2] = (reached - ae) * ij;
-  out.jerk[0] = s * j;
   out.jerk[1] = 0;
   out.jerk[2] = -s * j;
   out.duration = out.t[0] + out.t[1] + out.t[2];
@@ -81,14 +86,14 @@ void velocity_pulse(double a_s, double v_s, double a_e, double v_e, double a_max
   velocity_pulse_shape(a_s, v_s, a_e, v_e, a_max, a_min, j, out);
   // The three phases integrated with their known jerks ±j, 0, ∓j: the
   // arithmetic of a loop over out.jerk, without its divisions by 6.
-  const double j0 = out.jerk[0], j6 = j0 * (1.0 / 6.0);
+  const double j0 = out.jerk[0], j6 = j0 * (1.0 / 6.0), j26 = out.jerk[2] * (1.0 / 6.0);
   const double t0 = out.t[0], t1 = out.t[1], t2 = out.t[2];
   double p = t0 * (v_s + t0 * (0.5 * a_s + t0 * j6));
   double v = v_s + t0 * (a_s + t0 * (0.5 * j0));
   const double a = a_s + t0 * j0;
   p += t1 * (v + t1 * (0.5 * a));
   v += t1 * a;
-  p += t2 * (v + t2 * (0.5 * a - t2 * j6));
+  p += t2 * (v + t2 * (0.5 * a + t2 * j26));
   out.displacement = p;
 }
 

@@ -271,6 +271,32 @@ TEST(SolverTest, ABrakeHoldIsPlannedFromTheStateItsRampReallyReached) {
   EXPECT_TRUE(ProfileIsValid(prof, p));
 }
 
+TEST(SolverTest, AVelocityPulseFromJustBeyondItsLimitRampsDownToIt) {
+  // Fuzzing: a = 1.00027e-3 against a_max = 1e-3 lies beyond the limit by less than
+  // its tolerance (a_min = -1e6 sets the scale). The pulse's ramp up to the peak
+  // a_max had a negative length, which the profile drops, so the hold ran at a0
+  // instead of a_max and 927 s of it ended 2.5e-4 off the target velocity; it ramps
+  // down to a_max now. The duration-set path (the enumeration, a_min >> a_max) once
+  // dropped the time-optimal candidate here for a ramp of -1.4e-14 s clamped to 0
+  // and answered a 5e13-s cruise.
+  const AxisProblem p{{-250298.84109273998, -0.92781656603399754, 0.0010002746623941406},
+                      {-250298.84109273998, 0, 0},
+                      {2.1288510000382987, -1.5785577381640246, 0.001, -1000000, 19669676.060855977}};
+  Profile prof;
+  ASSERT_EQ(solve_velocity(p.current, 0, 0, p.limits, prof), Result::Finished);
+  testing::CheckOptions velocity_only;
+  velocity_only.check_position = false;
+  EXPECT_TRUE(ProfileIsValid(prof, p, velocity_only));
+  EXPECT_LT(prof.phase(0).jerk, 0);
+  Profile alone, with_set;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, alone), Result::Finished);
+  ASSERT_EQ(solve_min_time(p, with_set, &ds), Result::Finished);
+  EXPECT_TRUE(ProfileIsValid(alone, p));
+  EXPECT_TRUE(ProfileIsValid(with_set, p));
+  EXPECT_NEAR(with_set.duration(), alone.duration(), 1e-9 * alone.duration());
+}
+
 TEST(SolverTest, ForwardOnlyAxisCannotReachBehindItsStoppingDistance) {
   AxisLimits conveyor{1.0, 0.0, 1.0, -1.0, 1.0};
   Profile prof;
