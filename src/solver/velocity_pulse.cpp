@@ -53,7 +53,10 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
     const double on_limit = A + kOnLimit * (A > 1 ? A : 1);
     if (peak < as && as <= on_limit) peak = as;
     if (peak < ae && ae <= on_limit) peak = ae;
-    hold = (dvs - (2 * peak * peak - as * as - ae * ae) * half_ij) / peak;
+    // The ramps change the velocity by (peak² - as²)/(2j) + (peak² - ae²)/(2j); from
+    // a start beyond the limit the first ramps down, by (as² - peak²)/(2j).
+    const double ramps = peak >= as ? 2 * peak * peak - as * as - ae * ae : as * as - ae * ae;
+    hold = (dvs - ramps * half_ij) / peak;
   }
   // A start beyond the limit by less than the tolerance (a = 1.00027e-3 against
   // a_max = 1e-3 where a_min = -1e6 sets the scale) ramps down to the peak: with the

@@ -288,6 +288,16 @@ TEST(SolverTest, AVelocityPulseFromJustBeyondItsLimitRampsDownToIt) {
   velocity_only.check_position = false;
   EXPECT_TRUE(ProfileIsValid(prof, p, velocity_only));
   EXPECT_LT(prof.phase(0).jerk, 0);
+  // Its hold counts that ramp's velocity change with its own sign: with a jerk of
+  // 0.024 the ramp down changes the velocity by (a0² - a_max²)/(2j) = 1.1e-8, which
+  // counted as a ramp up left the end velocity 2.25e-8 off (fuzzing).
+  AxisLimits soft = p.limits;
+  soft.max_velocity = 0.020097208076342601;
+  soft.min_velocity = -0.56843486160486967;
+  soft.max_jerk = 0.024401206875837574;
+  const State slow{p.current.position, -0.46513304734465777, p.current.acceleration};
+  ASSERT_EQ(solve_velocity(slow, 0, 0, soft, prof), Result::Finished);
+  EXPECT_TRUE(ProfileIsValid(prof, AxisProblem{slow, {slow.position, 0, 0}, soft}, velocity_only));
   Profile alone, with_set;
   DurationSet ds;
   ASSERT_EQ(solve_min_time(p, alone), Result::Finished);
