@@ -439,14 +439,10 @@ TEST(SolverTest, VelocityDurationsOfAHeldStartAreNotRoundingNoise) {
 // a = -5e-14 rather than 0; the cruise of 8700 s turned that into a velocity
 // 5e-10 beyond v_min, and step 2 refused the duration that the set contains.
 TEST(SolverTest, PulsesIntoALongCruiseEndAtZeroAcceleration) {
-  AxisProblem p;
-  p.current = State{0, 1.0000000000000002e-10, 960.23124930676829};
-  p.target = State{-0.0010364878184875503, -9.7144514654701197e-17, 960.23124978688395};
-  p.limits.max_velocity = 0.10000000000000001;
-  p.limits.min_velocity = -0.09999999999999995;
-  p.limits.max_acceleration = 1464.7339735840101;
-  p.limits.min_acceleration = -1.575012098204811;
-  p.limits.max_jerk = 4610220.2653364008;
+  const AxisProblem p{
+      {0, 1.0000000000000002e-10, 960.23124930676829},
+      {-0.0010364878184875503, -9.7144514654701197e-17, 960.23124978688395},
+      {0.10000000000000001, -0.09999999999999995, 1464.7339735840101, -1.575012098204811, 4610220.2653364008}};
   Profile opt;
   DurationSet ds;
   ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
@@ -475,14 +471,9 @@ TEST(SolverTest, PulsesIntoALongCruiseEndAtZeroAcceleration) {
 // (the pulses overlap: no such profile), and step 2 answered a duration the set
 // rightly excludes.
 TEST(SolverTest, SlowCruiseDoesNotAnswerDurationsShorterThanTheOptimum) {
-  AxisProblem p;
-  p.current = State{-26375.140477046374, 0, -0.14867475671626845};
-  p.target = State{-26375.140477046374, 0, 0};
-  p.limits.max_velocity = 1e6;
-  p.limits.min_velocity = -1e6;
-  p.limits.max_acceleration = 101.49375188959014;
-  p.limits.min_acceleration = -101.49375188959014;
-  p.limits.max_jerk = 100.38018098203358;
+  const AxisProblem p{{-26375.140477046374, 0, -0.14867475671626845},
+                      {-26375.140477046374, 0, 0},
+                      {1e6, -1e6, 101.49375188959014, -101.49375188959014, 100.38018098203358}};
   Profile opt;
   DurationSet ds;
   ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
@@ -494,7 +485,6 @@ TEST(SolverTest, SlowCruiseDoesNotAnswerDurationsShorterThanTheOptimum) {
   EXPECT_TRUE(testing::ProfileIsValid(prof, p));
 }
 
-
 // Fuzzing (fuzz_step2): forward-only axes (v_min = 0) whose target lies within the
 // position tolerance of where stopping leaves them. Step 2 takes the stop-and-go
 // motion at every T from its duration on, but the duration set knew only the exact
@@ -503,14 +493,9 @@ TEST(SolverTest, SlowCruiseDoesNotAnswerDurationsShorterThanTheOptimum) {
 // 2.0e-4 s), or, with a brake, said nothing of the gap between the exact optimum
 // and the stop-and-go motion, where no profile reaches the target.
 TEST(SolverTest, ForwardOnlyStopAndGoIsInTheDurationSet) {
-  AxisProblem p;
-  p.current = State{0, -4.9406564584124654e-324, 0.00019735837146650663};
-  p.target = State{0, 0, 0};
-  p.limits.max_velocity = 377112.2049424196;
-  p.limits.min_velocity = 0;
-  p.limits.max_acceleration = 0.0010525619200893158;
-  p.limits.min_acceleration = -0.0010525619200893155;
-  p.limits.max_jerk = 2.4160630457682362;
+  const AxisProblem p{{0, -4.9406564584124654e-324, 0.00019735837146650663},
+                      {0, 0, 0},
+                      {377112.2049424196, 0, 0.0010525619200893158, -0.0010525619200893155, 2.4160630457682362}};
   Profile opt, prof;
   DurationSet ds;
   ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
