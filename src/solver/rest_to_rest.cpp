@@ -64,7 +64,7 @@ Half half_at(double vp, double A, double iA, double j, double ij) noexcept {
   return h;
 }
 
-// Peak velocity of the no-cruise motion covering D > 0 with accel A1, decel A2.
+// The two halves of the no-cruise motion covering D > 0 with accel A1, decel A2.
 // D(V_p) increases with V_p; the half with the smaller limit A_l starts to hold
 // its acceleration at V_p = A_l²/j, the other at A_h²/j, and each regime has a
 // closed form:
@@ -74,14 +74,19 @@ Half half_at(double vp, double A, double iA, double j, double ij) noexcept {
 //     so x (j x + A_l) = sqrt(2 A_l D), a quadratic in x;
 //   both hold: D = V_p/2 (V_p/A1 + A1/j + V_p/A2 + A2/j), a quadratic in V_p.
 // (The square-root forms are the cancellation-free roots of those quadratics.)
-double peak_velocity(double D, double A1, double iA1, double A2, double iA2, double j, double ij) noexcept {
-  const double Al = A1 < A2 ? A1 : A2, Ah = A1 < A2 ? A2 : A1;
+// Each regime's T_j are known without V_p (the cube root, x, or A/j), so the halves
+// are written from them rather than re-derived from V_p through half_at's square
+// root, which sat on the latency chain of 45 % of random rest-to-rest motions.
+void no_cruise_halves(double D, double A1, double iA1, double A2, double iA2, double j, double ij, Half& h1,
+                      Half& h2) noexcept {
+  const bool low_first = A1 < A2;
+  const double Al = low_first ? A1 : A2, Ah = low_first ? A2 : A1;
+  const double iAl = low_first ? iA1 : iA2, iAh = low_first ? iA2 : iA1;
   const double tl = Al * ij;
   const double th = Ah * ij, vh = Ah * th;  // the A_h half starts to hold at V_p = vh
-  const double d_mixed = 0.5 * vh * (vh / Al + tl) + vh * th;
+  const double d_mixed = 0.5 * vh * (vh * iAl + tl) + vh * th;
   // All three forms, then a select: the regime varies from problem to problem,
   // and a mispredicted branch costs more than the arithmetic done in parallel.
-  // (Each form's argument is clamped to >= 0 so that the unused ones stay finite.)
   const double t_j = cube_root(0.5 * D * ij);
   const double v_none = j * t_j * t_j;
   const double r = std::sqrt(2 * Al * D);
@@ -89,7 +94,23 @@ double peak_velocity(double D, double A1, double iA1, double A2, double iA2, dou
   const double v_mixed = j * x * x;
   const double a = 0.5 * (iA1 + iA2), b = 0.5 * (A1 + A2) * ij;
   const double v_both = 2 * D / (b + std::sqrt(b * b + 4 * a * D));
-  return D <= 2 * Al * tl * tl ? v_none : D <= d_mixed ? v_mixed : v_both;
+  const bool none = D <= 2 * Al * tl * tl;
+  const bool both = !none && !(D <= d_mixed);
+  const double vp = none ? v_none : both ? v_both : v_mixed;
+  // The A_l half holds unless neither does, the A_h half only when both do; a hold
+  // that rounding makes negative at a regime's border is none.
+  const double tal = vp * iAl - tl, tah = vp * iAh - th;
+  Half low, high;
+  low.t_j = none ? t_j : tl;
+  low.t_a = !none && tal > 0 ? tal : 0.0;
+  high.t_j = both ? th : none ? t_j : x;
+  high.t_a = both && tah > 0 ? tah : 0.0;
+  for (Half* h : {&low, &high}) {
+    h->duration = 2 * h->t_j + h->t_a;
+    h->distance = 0.5 * vp * h->duration;
+  }
+  h1 = low_first ? low : high;
+  h2 = low_first ? high : low;
 }
 
 }  // namespace
@@ -116,15 +137,15 @@ bool shape_of(const Problem1& q, Shape& out) noexcept {
   const double A1 = s > 0 ? q.a_max : -q.a_min;
   const double A2 = s > 0 ? -q.a_min : q.a_max;
   const double j = q.j;
-  const double ij = 1 / j, iA1 = 1 / A1, iA2 = 1 / A2;
+  // Four independent divisions, issued together: the cruise's T_v then waits for a
+  // multiplication instead of a fifth division after the distances.
+  const double ij = 1 / j, iA1 = 1 / A1, iA2 = 1 / A2, iV = 1 / V;
   Half h1 = half_at(V, A1, iA1, j, ij), h2 = half_at(V, A2, iA2, j, ij);
   double tv = 0;
   if (h1.distance + h2.distance <= D) {
-    tv = (D - h1.distance - h2.distance) / V;
+    tv = (D - h1.distance - h2.distance) * iV;
   } else if (D > 0) {
-    const double vp = peak_velocity(D, A1, iA1, A2, iA2, j, ij);
-    h1 = half_at(vp, A1, iA1, j, ij);
-    h2 = half_at(vp, A2, iA2, j, ij);
+    no_cruise_halves(D, A1, iA1, A2, iA2, j, ij, h1, h2);
   } else {
     h1 = h2 = Half{0, 0, 0, 0};
   }
