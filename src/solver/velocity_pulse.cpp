@@ -27,19 +27,23 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   // dominate its latency.
   const double ij = 1 / j, half_ij = 0.5 * ij;
   const double dv = v_e - v_s;
-  const double ramp = std::fabs(a_e - a_s) * (a_e + a_s) * half_ij;
+  // The direction test dv >= ramp = |a_e - a_s| (a_e + a_s) / (2j), multiplied by
+  // j > 0 so that it does not wait for the division: the square root below waits for
+  // the direction, and the division's latency was on that chain.
+  const double ramp_j = std::fabs(a_e - a_s) * (a_e + a_s) * 0.5;
   const double sq = 0.5 * (a_s * a_s + a_e * a_e);
   // The down-pulse is the up-pulse of the mirrored problem (ALGORITHM.md §2): in
   // the direction s of the pulse, accelerations s·a, the velocity change s·Δv, the
   // limit A. Negation is exact, so this is bit for bit the two pulses written out
   // apart, without the branch between them, which went either way from one
   // problem to the next.
-  const bool up = dv >= ramp;
+  const double dvj = dv * j;
+  const bool up = dvj >= ramp_j;
   const double s = up ? 1.0 : -1.0;
   const double A = up ? a_max : -a_min;
   const double as = s * a_s, ae = s * a_e, dvs = s * dv;
   // x > 0 ? x : 0 rather than std::fmax, a library call; both give 0 for NaN.
-  const double p2 = j * dvs + sq;
+  const double p2 = (up ? dvj : -dvj) + sq;  // j·dvs, negation being exact
   double peak = std::sqrt(p2 > 0 ? p2 : 0.0);
   if (peak < as) peak = as;  // rounding at the ramp boundary
   if (peak < ae) peak = ae;
