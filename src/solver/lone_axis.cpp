@@ -22,25 +22,34 @@ namespace softmotion::detail {
 
 namespace {
 
-/// Profile::append of the pulse's phases, whose jerks are +j, 0 and -j (or the
-/// mirror): the same integrate() arithmetic, with j/6 divided once instead of once
-/// per phase (negation is exact, so -(j/6) = (-j)/6), bit for bit the same states.
+/// Profile::append of the pulse's phases, whose jerks are ±j, 0 and ∓j: the same
+/// integrate() arithmetic, with j/6 divided once instead of once per phase (negation
+/// is exact, so -(j/6) = (-j)/6), and the hold's without its terms that are exact
+/// zeros (t·0 added to a finite value leaves it as it is, up to the sign of a zero),
+/// which were on the chain of dependent additions that the calculation's time is.
+/// The same states as append's (tests/unit/test_solver.cpp compares them).
 inline void write_pulse(const State& start, const Pulse& pulse, double j, Profile& profile) noexcept {
   profile.reset(start);
   const double j6 = j / 6.0, j2 = 0.5 * j;
   State s = start;
   double t = 0;
   int n = 0;
-  for (int i = 0; i < 3; ++i) {
-    const double d = pulse.t[i];
-    if (!(d > 0.0)) continue;
-    const double jk = pulse.jerk[i];
-    const double jk6 = jk > 0 ? j6 : jk < 0 ? -j6 : 0.0, jk2 = jk > 0 ? j2 : jk < 0 ? -j2 : 0.0;
+  const auto ramp = [&](double d, double jk) {
+    if (!(d > 0.0)) return;
+    const double jk6 = jk > 0 ? j6 : -j6, jk2 = jk > 0 ? j2 : -j2;  // jk is ±j
     s = State{s.position + d * (s.velocity + d * (0.5 * s.acceleration + d * jk6)),
               s.velocity + d * (s.acceleration + d * jk2), accumulate_acceleration(s.acceleration, d, jk)};
     t += d;
     n = ProfileWriter::put(profile, n, d, jk, s, t);
+  };
+  ramp(pulse.t[0], pulse.jerk[0]);
+  if (const double d = pulse.t[1]; d > 0.0) {
+    s = State{s.position + d * (s.velocity + d * (0.5 * s.acceleration)), s.velocity + d * s.acceleration,
+              s.acceleration};
+    t += d;
+    n = ProfileWriter::put(profile, n, d, 0.0, s, t);
   }
+  ramp(pulse.t[2], pulse.jerk[2]);
   ProfileWriter::set_count(profile, n);
 }
 
