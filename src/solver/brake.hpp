@@ -30,14 +30,18 @@ struct Brake {
   double v0 = 0, a0 = 0;       // the start it brakes from
 };
 
-/// True when (v, a) lies in S (within the tolerances). Inline: every one-axis
-/// answer asks it once.
+/// True when (v, a) lies in S (within the tolerances); false for a NaN. Inline:
+/// every one-axis answer asks it once. One pass of comparisons joined by `&`, not
+/// `&&`: the sign of a decides which velocity bound the braking ramp a²/(2j) is
+/// added to, and as branches that sign, random from one problem to the next, was
+/// mispredicted (about 8 ns of a 80-ns velocity-interface answer). With a <= 0 the
+/// upper test is v <= v_max itself (v + 0 is v), with a >= 0 the lower one.
 [[nodiscard]] inline bool in_admissible_set(double v, double a, const Lim& l, const Tolerances& tol) noexcept {
-  if (a > l.a_max + tol.a_limit || a < l.a_min - tol.a_limit) return false;
-  if (v > l.v_max + tol.v_limit || v < l.v_min - tol.v_limit) return false;
-  if (a > 0 && v + a * a / (2 * l.j) > l.v_max + tol.v_limit) return false;
-  if (a < 0 && v - a * a / (2 * l.j) < l.v_min - tol.v_limit) return false;
-  return true;
+  const double ramp = a * a / (2 * l.j);
+  const bool accel_ok = (a <= l.a_max + tol.a_limit) & (a >= l.a_min - tol.a_limit);
+  const bool upper_ok = v + (a > 0 ? ramp : 0.0) <= l.v_max + tol.v_limit;
+  const bool lower_ok = v - (a < 0 ? ramp : 0.0) >= l.v_min - tol.v_limit;
+  return accel_ok & upper_ok & lower_ok;
 }
 
 /// FastestEntry: into S as early as possible. Corner: into S at the corner

@@ -80,4 +80,20 @@ inline Validation check_target_kinematics(double vf, double af, const AxisLimits
   return Validation{};
 }
 
+/// check_target_kinematics(vf, af, l, axis).ok() for finite vf and af, in one pass
+/// of comparisons joined by `&` (the branches on the sign of af were mispredicted
+/// from one problem to the next). Its four reachability tests reduce to two: for
+/// af != 0 both vf + ramp <= v_max + tv and vf - ramp >= v_min - tv are asked (one
+/// as the approach, the other as the return to a = 0), and for af = 0 these are the
+/// velocity bounds themselves, which they imply for every af (ramp >= 0).
+inline bool target_kinematics_ok(double vf, double af, const AxisLimits& l) noexcept {
+  const double vs = l.max_velocity > -l.min_velocity ? l.max_velocity : -l.min_velocity;
+  const double as = l.max_acceleration > -l.min_acceleration ? l.max_acceleration : -l.min_acceleration;
+  const double tv = tolerance::scaled(tolerance::kLimitSolver, vs);
+  const double ta = tolerance::scaled(tolerance::kLimitSolver, as);
+  const double ramp = af * af / (2 * l.max_jerk);
+  return (af <= l.max_acceleration + ta) & (af >= l.min_acceleration - ta) & (vf + ramp <= l.max_velocity + tv) &
+         (vf - ramp >= l.min_velocity - tv);
+}
+
 }  // namespace softmotion::detail
