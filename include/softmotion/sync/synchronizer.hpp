@@ -79,8 +79,10 @@ inline double next_multiple(double T, double dt) noexcept {
 /// replaced by [0, inf) and then refused with ErrorNoSolution the common duration
 /// it had chosen inside it (fuzz_sync).
 inline bool resting_set_is_known(const AxisProblem& ap, double t_opt) noexcept {
-  return (ap.current.velocity == 0 && ap.current.acceleration == 0) ||
-         (ap.target.velocity == 0 && ap.target.acceleration == 0 && t_opt > 0);
+  // With & and |, not && and ||: whether a start is at rest varies from problem to
+  // problem, and the short-circuit branches were mispredicted.
+  return ((ap.current.velocity == 0) & (ap.current.acceleration == 0)) |
+         ((ap.target.velocity == 0) & (ap.target.acceleration == 0) & (t_opt > 0));
 }
 
 /// The nine vectors of an input that always have one entry per axis (validate()
