@@ -27,18 +27,19 @@ bool check_limits_and_integrate(Candidate& c, const Problem1& q, const Tolerance
       continue;
     }
     const double jk = c.jerk[i];
-    // Velocity extremum inside the phase where a(τ) = a + j τ crosses zero; only
-    // possible when a and j have opposite signs (the test spares the division).
-    if (a != 0 && jk != 0 && (a < 0) != (jk < 0)) {
-      const double tau = -a / jk;
-      if (tau > 0 && tau < t) {
-        const double vx = v - 0.5 * a * a / jk;
-        if (vx > vhi || vx < vlo) return false;
-      }
-    }
+    // Velocity extremum inside the phase, where a(τ) = a + j τ crosses zero (a and
+    // the end acceleration of opposite signs): a maximum v + a²/(2|j|) for a > 0, a
+    // minimum v - a²/(2|j|) for a < 0, tested multiplied by |j| against the room
+    // left to the limit it approaches. Without branches and divisions: whether a
+    // phase crosses a = 0 varies from candidate to candidate, and as a branch this
+    // was the enumeration's most mispredicted one.
+    const double a_end = accumulate_acceleration(a, t, jk);
+    const bool crosses = (a > 0 && a_end < 0) | (a < 0 && a_end > 0);
+    const double room = a > 0 ? vhi - v : v - vlo;
+    if (crosses & (room * std::fabs(jk) < 0.5 * a * a)) return false;
     p += t * (v + t * (0.5 * a + t * (jk / 6.0)));
     v += t * (a + t * (0.5 * jk));
-    a = accumulate_acceleration(a, t, jk);
+    a = a_end;
     total += t;
     if (a > ahi || a < alo || v > vhi || v < vlo) return false;
   }
