@@ -47,8 +47,8 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   double peak = std::sqrt(p2 > 0 ? p2 : 0.0);
   if (peak < as) peak = as;  // rounding at the ramp boundary
   if (peak < ae) peak = ae;
-  double hold = 0;
-  if (peak > A) {
+  const bool held = peak > A;
+  if (held) {
     // Never below a start or end acceleration that lies on the limit within
     // rounding: a peak an ulp under a_s gave t[0] = -2e-18, clamped to 0 later, and
     // left a_s - a_max (4e-13, fuzzing) after the pulse, which a following cruise
@@ -57,10 +57,6 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
     const double on_limit = A + kOnLimit * (A > 1 ? A : 1);
     if (peak < as && as <= on_limit) peak = as;
     if (peak < ae && ae <= on_limit) peak = ae;
-    // The ramps change the velocity by (peak² - as²)/(2j) + (peak² - ae²)/(2j); from
-    // a start beyond the limit the first ramps down, by (as² - peak²)/(2j).
-    const double ramps = peak >= as ? 2 * peak * peak - as * as - ae * ae : as * as - ae * ae;
-    hold = (dvs - ramps * half_ij) / peak;
   }
   // A start beyond the limit by less than the tolerance (a = 1.00027e-3 against
   // a_max = 1e-3 where a_min = -1e6 sets the scale) ramps down to the peak: with the
@@ -69,7 +65,6 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   const double rise = peak - as;
   out.t[0] = std::fabs(rise) * ij;
   out.jerk[0] = rise >= 0 ? s * j : -s * j;
-  out.t[1] = hold > 0 ? hold : 0;
   // The last ramp starts from the acceleration the first one reaches as the phases
   // are integrated (core/integrate.hpp), not from the ideal peak: a ramp from
   // a_s = 960 down to a_min = -1.575 lands 5e-14 off a_min (a rounding of 960's
@@ -81,6 +76,22 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   // to a = 0. (s · accumulate_acceleration(a_s, t, s j) is the mirrored value
   // exactly: the snap is symmetric.)
   const double reached = out.t[0] > 0 ? s * accumulate_acceleration(a_s, out.t[0], out.jerk[0]) : as;
+  double hold = 0;
+  if (held) {
+    // The hold runs at the reached acceleration too: it lies off the limit by the
+    // rounding of a ramp of a_s's size, 8.8e-12 after a ramp from a_s = -61513 up to
+    // a_max = 5.22, and a hold of 0.362 s computed at a_max then carried the
+    // velocity 3.2e-12 past v_max, six times the limit tolerance (fuzzing: every
+    // cruise at v_max refused, step 2 refused durations the set contains). The
+    // ramps change the velocity by (r² - as²)/(2j) + (r² - ae²)/(2j) for the
+    // reached r; from a start beyond the limit the first ramps down, by
+    // (as² - r²)/(2j). (A reached value snapped to 0, a limit below the rounding
+    // of a_s, keeps the ideal peak.)
+    const double r = reached > 0 ? reached : peak;
+    const double ramps = rise >= 0 ? 2 * r * r - as * as - ae * ae : as * as - ae * ae;
+    hold = (dvs - ramps * half_ij) / r;
+  }
+  out.t[1] = hold > 0 ? hold : 0;
   out.t[2] = (reached - ae) * ij;
   out.jerk[1] = 0;
   out.jerk[2] = -s * j;

@@ -464,6 +464,52 @@ TEST(SolverTest, PulsesIntoALongCruiseEndAtZeroAcceleration) {
             Result::Finished);
 }
 
+// Fuzzing (fuzz_step2, 29 findings): a pulse whose first ramp crosses a large
+// acceleration (a0 = -61513, 3.7e5, 179) up to a small limit (a_max = 5.22 at a
+// jerk of 1e9) lands off the limit by that ramp's rounding (8.8e-12), and a hold
+// computed at the limit instead of the acceleration reached carried the velocity
+// 3.2e-12 past v_max over 0.362 s, six times the limit tolerance: every cruise at
+// v_max was refused, and step 2 refused (or answered error_no_solution for)
+// durations the set contains.
+TEST(SolverTest, APulseHoldsTheAccelerationItsRampReached) {
+  struct Case {
+    AxisProblem p;
+    double T;
+  };
+  const Case cases[] = {
+      {{{0, 0.94596591102757888, -61513.117658840187},
+        {1.0000000000000001e-15, 1.4432899320127035e-15, -43496.34262849189},
+        {0.94596591102757899, -0.94596591102757899, 5.220818711376964, -1000000, 1000000000}},
+       8672.3698200482686},
+      {{{0, 0.94596591102757888, -61513.117658840187},
+        {1.0000000000000001e-15, 1.4432899320127035e-15, -43496.34262849189},
+        {0.94596591102757899, -0.94596591102757899, 5.220818711376964, -1000000, 1000000000}},
+       4.9856467792786203},
+      {{{0.21568627450980382, 107.29405990008921, 372080.56689133833},
+        {0.48319882823542293, 176.51603402538476, -2.7547349981868172},
+        {176.51603402917902, -176.51603402917902, 1000000, -4.5283457021138558, 1000000000}},
+       79.049735381518218},
+      {{{0.21568627450980382, 107.29405990008921, 166430.15182726787},
+        {0.21237847500734491, 176.51603402538476, -2.7547349981868172},
+        {176.51603402917902, -176.51603402917902, 1000000, -4.5283457021138558, 1000000000}},
+       54.347654460592949},
+      {{{0, 1.6426070568912066e-09, 179.19248520375538},
+        {-0.0010090351833283492, -1.6426070568912066, 0},
+        {1.6426070568912066, -1.6426070568912066, 295.52092352028819, -0.0011994038493299739, 20505.914797853027}},
+       4820.9703458700815},
+  };
+  for (const Case& c : cases) {
+    Profile opt;
+    DurationSet ds;
+    ASSERT_EQ(solve_min_time(c.p, opt, &ds), Result::Finished);
+    ASSERT_TRUE(ds.contains(c.T)) << c.T;
+    Profile prof;
+    ASSERT_EQ(solve_for_duration(c.p, c.T, prof), Result::Finished) << c.T;
+    EXPECT_NEAR(prof.duration(), c.T, 1e-12 * c.T);
+    EXPECT_TRUE(testing::ProfileIsValid(prof, c.p)) << c.T;
+  }
+}
+
 // Fuzzing (fuzz_step2): at T = 0.83 t_min the target (D = 0, p = -26375, where the
 // position tolerance is 2.6e-4) lies 1.5e-7 beyond the farthest reachable position
 // P_max(T). The slowing velocity motion's Newton search stopped within 1e-3 of the
