@@ -302,7 +302,7 @@ bool feasible_after_brake(const Prepared& pr, double T) noexcept {
   if (slow_cruise_within_limits(pr.q, T, pr.tol, c, false)) return true;
   Candidate lo, hi;
   if (!reachable_range(pr, T, lo, hi)) return false;
-  const double strict = kStrictPosition * pr.tol.p;
+  const double strict = strict_position(pr.q, pr.tol, T);
   return pr.q.D >= lo.end_p - strict && pr.q.D <= hi.end_p + strict;
 }
 

@@ -28,6 +28,22 @@ SolverStats& stats() noexcept;
 /// reachable-position interval closes slowly there.
 inline constexpr double kStrictPosition = 1e-5;
 
+/// The band within which fixed-duration feasibility at T accepts a target beyond the
+/// reachable positions: kStrictPosition of the position tolerance, but never more
+/// than 1e-13 (450 ulps) of the distance scale a motion of T can cover,
+/// v_s T + a_s T² (v_s, a_s the larger velocity and acceleration limits; the
+/// rounding of an extremal's end position is a few ulps of that). A motion smaller
+/// than the band itself otherwise passed durations far shorter than its exact
+/// optimum (fuzzing: the pulse alone from a0 = -3.9e-6 at rest ends 4e-15 from
+/// D = 0 in 9.3e-5 s, where the exact optimum takes 1.7e-4 s; the duration set
+/// rightly starts there).
+[[nodiscard]] inline double strict_position(const Problem1& q, const Tolerances& tol, double T) noexcept {
+  const double vs = q.v_max > -q.v_min ? q.v_max : -q.v_min;
+  const double as = q.a_max > -q.a_min ? q.a_max : -q.a_min;
+  const double band = kStrictPosition * tol.p, travel = 1e-13 * T * (vs + T * as);
+  return travel < band ? travel : band;
+}
+
 /// A validated problem after the brake pre-profile.
 struct Prepared {
   State start;     // original start state

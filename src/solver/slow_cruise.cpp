@@ -211,8 +211,8 @@ bool slow_cruise_within_limits(const Problem1& q, double T, const Tolerances& to
   }
   // Without the extremals the bracket ends need not be valid profiles: only the
   // root is checked. Converging to the strict feasibility level keeps the answer
-  // that of the full test (D within kStrictPosition tol.p of a reachable position).
-  const double accuracy = kStrictPosition * tol.p;
+  // that of the full test (D within strict_position of a reachable position).
+  const double accuracy = strict_position(q, tol, T);
   const int found = newton_level(q, T, tol, accuracy, out);
   if (found >= 0 || !bracket_fallback) return found == 1;
   if (q.v_min != 0) evaluate(q, T, q.v_min, a);

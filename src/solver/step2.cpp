@@ -141,7 +141,7 @@ Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profil
   if (cheap_only) return Result::Working;
   Candidate lo, hi;
   if (!reachable_range(pr, T, lo, hi)) return Result::ErrorDurationInfeasible;
-  const double strict = kStrictPosition * pr.tol.p;
+  const double strict = strict_position(q, pr.tol, T);
   if (q.D < lo.end_p - strict || q.D > hi.end_p + strict) return Result::ErrorDurationInfeasible;
   if (std::fabs(q.D - lo.end_p) <= pr.tol.p) {
     build_profile(pr, lo, profile);

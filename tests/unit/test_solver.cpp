@@ -464,6 +464,20 @@ TEST(SolverTest, PulsesIntoALongCruiseEndAtZeroAcceleration) {
             Result::Finished);
 }
 
+// A one-axis problem and a duration to ask step 2 for.
+struct ProblemAt {
+  AxisProblem p;
+  double T;
+};
+
+// Step 1 with the duration set.
+::testing::AssertionResult DurationSetOf(const AxisProblem& p, DurationSet& ds) {
+  Profile opt;
+  const Result r = solve_min_time(p, opt, &ds);
+  if (r != Result::Finished) return ::testing::AssertionFailure() << "step 1: " << to_string(r);
+  return ::testing::AssertionSuccess();
+}
+
 // Fuzzing (fuzz_step2, 29 findings): a pulse whose first ramp crosses a large
 // acceleration (a0 = -61513, 3.7e5, 179) up to a small limit (a_max = 5.22 at a
 // jerk of 1e9) lands off the limit by that ramp's rounding (8.8e-12), and a hold
@@ -472,11 +486,7 @@ TEST(SolverTest, PulsesIntoALongCruiseEndAtZeroAcceleration) {
 // v_max was refused, and step 2 refused (or answered error_no_solution for)
 // durations the set contains.
 TEST(SolverTest, APulseHoldsTheAccelerationItsRampReached) {
-  struct Case {
-    AxisProblem p;
-    double T;
-  };
-  const Case cases[] = {
+  const ProblemAt cases[] = {
       {{{0, 0.94596591102757888, -61513.117658840187},
         {1.0000000000000001e-15, 1.4432899320127035e-15, -43496.34262849189},
         {0.94596591102757899, -0.94596591102757899, 5.220818711376964, -1000000, 1000000000}},
@@ -498,15 +508,50 @@ TEST(SolverTest, APulseHoldsTheAccelerationItsRampReached) {
         {1.6426070568912066, -1.6426070568912066, 295.52092352028819, -0.0011994038493299739, 20505.914797853027}},
        4820.9703458700815},
   };
-  for (const Case& c : cases) {
-    Profile opt;
+  for (const ProblemAt& c : cases) {
     DurationSet ds;
-    ASSERT_EQ(solve_min_time(c.p, opt, &ds), Result::Finished);
+    ASSERT_TRUE(DurationSetOf(c.p, ds));
     ASSERT_TRUE(ds.contains(c.T)) << c.T;
     Profile prof;
     ASSERT_EQ(solve_for_duration(c.p, c.T, prof), Result::Finished) << c.T;
     EXPECT_NEAR(prof.duration(), c.T, 1e-12 * c.T);
     EXPECT_TRUE(testing::ProfileIsValid(prof, c.p)) << c.T;
+  }
+}
+
+// Fuzzing (fuzz_step2, 8 findings): motions smaller than the strict feasibility
+// band of step 2 (1e-13 of max(1, |p|)) were answered at durations far below their
+// exact optimum: from a0 = -3.9e-6 at rest the velocity pulse alone ends 4e-15 from
+// D = 0 after 9.3e-5 s, where the exact optimum takes 1.7e-4 s. The band is now also
+// bounded by 1e-13 of what a motion of T can travel; step 2 refuses those durations
+// as the duration set does, and still answers at the optimum and beyond.
+TEST(SolverTest, MotionsBelowTheStrictBandAreNotAnsweredBeforeTheirOptimum) {
+  const ProblemAt cases[] = {
+      {{{0, 0, -3.8623344141440371e-06},
+        {0, 0, 0},
+        {0.10181520011944753, -0.10181520011944753, 0.0010044368485354345, -0.0010044368485354345,
+         0.10000000000000001}},
+       0.00016757363366736884},
+      {{{10000, 0, 0.053309237653752832},
+        {10000.000000000005, 0, 0},
+        {1000000, -0.10000000000000001, 0.053309237653752853, -0.053309237653752853, 431038345.97898978}},
+       1.2141072407548506e-05},
+      {{{0.15726343453764227, 0, 4.3620306812431851e-08},
+        {0.15726343453764127, 0, 0},
+        {8.3401121926345247, -8.3401121926345247, 43.620306812431849, -43.620306812431849, 0.001}},
+       0.00022147677232234637},
+  };
+  for (const ProblemAt& c : cases) {
+    DurationSet ds;
+    ASSERT_TRUE(DurationSetOf(c.p, ds));
+    ASSERT_FALSE(ds.contains(c.T)) << c.T;
+    ASSERT_LT(c.T, 0.99 * ds.t_min);
+    Profile prof;
+    EXPECT_EQ(solve_for_duration(c.p, c.T, prof), Result::ErrorDurationInfeasible) << c.T;
+    for (double T : {ds.t_min, ds.t_min * (1 + 1e-9), 1.5 * ds.t_min, ds.t_min + 1}) {
+      ASSERT_EQ(solve_for_duration(c.p, T, prof), Result::Finished) << T;
+      EXPECT_TRUE(testing::ProfileIsValid(prof, c.p)) << T;
+    }
   }
 }
 
