@@ -478,6 +478,24 @@ struct ProblemAt {
   return ::testing::AssertionSuccess();
 }
 
+// T lies in the problem's duration set, and step 2 answers it with a valid profile
+// lasting T.
+::testing::AssertionResult StepTwoAnswersInsideTheSet(const ProblemAt& c) {
+  DurationSet ds;
+  const ::testing::AssertionResult set = DurationSetOf(c.p, ds);
+  if (!set) return set;
+  if (!ds.contains(c.T)) return ::testing::AssertionFailure() << "T = " << c.T << " not in the set";
+  Profile prof;
+  const Result r = solve_for_duration(c.p, c.T, prof);
+  if (r != Result::Finished) return ::testing::AssertionFailure() << "T = " << c.T << ": " << to_string(r);
+  if (std::fabs(prof.duration() - c.T) > 1e-12 * c.T) {
+    return ::testing::AssertionFailure() << "T = " << c.T << ": the profile lasts " << prof.duration();
+  }
+  const ::testing::AssertionResult valid = testing::ProfileIsValid(prof, c.p);
+  if (!valid) return ::testing::AssertionFailure() << "T = " << c.T << ": " << valid.message();
+  return ::testing::AssertionSuccess();
+}
+
 // Fuzzing (fuzz_step2, 29 findings): a pulse whose first ramp crosses a large
 // acceleration (a0 = -61513, 3.7e5, 179) up to a small limit (a_max = 5.22 at a
 // jerk of 1e9) lands off the limit by that ramp's rounding (8.8e-12), and a hold
@@ -508,15 +526,31 @@ TEST(SolverTest, APulseHoldsTheAccelerationItsRampReached) {
         {1.6426070568912066, -1.6426070568912066, 295.52092352028819, -0.0011994038493299739, 20505.914797853027}},
        4820.9703458700815},
   };
-  for (const ProblemAt& c : cases) {
-    DurationSet ds;
-    ASSERT_TRUE(DurationSetOf(c.p, ds));
-    ASSERT_TRUE(ds.contains(c.T)) << c.T;
-    Profile prof;
-    ASSERT_EQ(solve_for_duration(c.p, c.T, prof), Result::Finished) << c.T;
-    EXPECT_NEAR(prof.duration(), c.T, 1e-12 * c.T);
-    EXPECT_TRUE(testing::ProfileIsValid(prof, c.p)) << c.T;
-  }
+  for (const ProblemAt& c : cases) EXPECT_TRUE(StepTwoAnswersInsideTheSet(c));
+}
+
+// Fuzzing (fuzz_step2, 2 findings): the blend of two extremals was checked against
+// the rounding of the distance it travels alone, not of the acceleration changes
+// that persist after them (as is_valid and the tests' checker allow): its first
+// ramps cross a = 80 (2.5e5) and then hold a_min = -0.0083 (-4.5) for 1768 s
+// (32 s); it ended 1.1e-8 (1.4e-8) off, within that carried rounding, and step 2
+// answered error_no_solution for durations the set contains.
+TEST(SolverTest, ABlendCarriesTheRoundingOfItsAccelerationChanges) {
+  const ProblemAt cases[] = {
+      {{{0, 1.2105727532802877, 79.830984547839236},
+        {0, 0, 0},
+        {7.9152833868326509, -7.9152833868326509, 521.9718220435642, -0.0082726958741337064, 521.9718220435642}},
+       1768.921332590767},
+      {{{0, 1.2105727532802877, 79.830984547839236},
+        {0, 0, 0},
+        {7.9152833868326509, -7.9152833868326509, 521.9718220435642, -0.0082726958741337064, 521.9718220435642}},
+       1770},
+      {{{-0.50588235294117645, 43.609843701326554, 247058.82352941178},
+        {-0.49614960907959493, 43.609843701326554, 247058.82352941178},
+        {176.51603402917902, -176.51603402917902, 1000000, -4.5283457021138558, 1000000000}},
+       32.740575064626825},
+  };
+  for (const ProblemAt& c : cases) EXPECT_TRUE(StepTwoAnswersInsideTheSet(c));
 }
 
 // Fuzzing (fuzz_step2, 8 findings): motions smaller than the strict feasibility
