@@ -69,6 +69,33 @@ double hold_end(const Prepared& pr, double limit) noexcept {
   return lo;
 }
 
+// For a held start: the first duration after `from` (infeasible, or the hold's
+// end) from which a motion reaches the target, or 0 when none does by `upper`.
+// Such a start lies on the border of the admissible set within rounding
+// (v0 - a0²/(2j) = v_min), and so may its target, the same state: every motion
+// from it must first run into v_min, cruise, climb to v_max and drop back, and the
+// positions reachable at the first duration that allows it, T_o, are the target's
+// within rounding. No closed form solving for D exactly need have a root there
+// (fuzzing: a = -0.0143 at v = -1e-15 against v_max = 1.02e-3 and a jerk of 0.1,
+// D = -1e-12: the hold ends after 7e-7 s, T_o = 0.571 s, and the set said every
+// duration was feasible), and where one has, the extremals of step 2, which reach
+// the limits exactly, open a sliver later: the rounding δv of the border costs
+// pulses of sqrt(δv/j) (fuzzing: 2e-14 at a jerk of 0.45, T_o 1.4e-7 s after the
+// root at 23.85 s). Bisection on the feasibility test itself, so the set's edge is
+// step 2's; out of line, since only such starts get here.
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+double opening_after(const Prepared& pr, double from, double upper) noexcept {
+  double lo = from, hi = upper;
+  if (!(hi > lo) || !feasible_after_brake(pr, hi)) return 0;
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (feasible_after_brake(pr, mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
 // The durations at which the feasibility of a problem can change: its extremal
 // durations (the sorted candidates), and, for a start already at its target
 // within the tolerances (the zero candidate, duration 0) that moves, the end of
@@ -77,13 +104,31 @@ double hold_end(const Prepared& pr, double limit) noexcept {
 // holds for 0.097 s, and the first exact motion takes 0.147 s).
 int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* at) noexcept {
   int n = 0;
+  double first_exact = 0;
   for (int i = 0; i < list.n; ++i) {
     at[n++] = list.c[i].duration;
     if (i == 0 && list.c[0].duration == 0 && (pr.q.v0 != 0 || pr.q.a0 != 0)) {
       const double next = list.n > 1 ? list.c[1].duration : 1.0;
       const double h = hold_end(pr, next);
-      if (h > 0 && h < next) at[n++] = h;
+      if (h > 0 && h < next) {
+        at[n++] = h;
+        if (list.n == 1) {
+          const double open = opening_after(pr, h, 2 * h + 1);  // (tail_blocked's probe)
+          if (open > h) at[n++] = open;
+        } else {
+          // The first exact motion, within rounding of the border too: step 2 may
+          // open a sliver later (below), beyond the rounding band of an edge (1e-9
+          // relative, fuzz_step2.cpp), and may take the exact duration itself as an
+          // isolated point (dropped, as fill_duration_set drops such points).
+          const double past = next + 2e-9 * (next > 1 ? next : 1);
+          if (!feasible_after_brake(pr, past)) {
+            const double open = opening_after(pr, past, list.n > 2 ? list.c[2].duration : 2 * next + 1);
+            if (open > past) first_exact = open;
+          }
+        }
+      }
     }
+    if (i == 1 && first_exact > at[n - 1]) at[n - 1] = first_exact;
   }
   return n;
 }

@@ -589,6 +589,46 @@ TEST(SolverTest, MotionsBelowTheStrictBandAreNotAnsweredBeforeTheirOptimum) {
   }
 }
 
+// Fuzzing (fuzz_step2, 14 findings): starts already at their target within the
+// tolerances that lie on the border of the admissible set within rounding
+// (v0 - a0²/(2j) = v_min): after the short hold, every motion must run into v_min,
+// cruise, climb to v_max and drop back. At the first duration that allows it
+// (0.571 s at a = -0.0143, a jerk of 0.1) the positions reachable are the target's
+// within rounding, and no closed form had a root there: the set said every
+// duration was feasible. Where one had (23.85 s, 0.351 s), step 2's extremals,
+// which reach the limits exactly, open 1.4e-7 s (2.5e-9 s) later. The set's edge is
+// now found on step 2's own feasibility test.
+TEST(SolverTest, AHeldStartOnTheBorderIsFeasibleAgainFromWhereStepTwoOpens) {
+  const ProblemAt cases[] = {
+      {{{1.0000000000000001e-15, -1.0000000000000001e-15, -0.014281448724441082},
+        {-1.0005823344079327e-12, -1.0000000000000001e-15, -0.014281448724441082},
+        {0.0010197988883431991, -0.0010197988883431991, 0.10000000000000001, -251.18864315095772,
+         0.10000000000000001}},
+       0.0025684378686640142},
+      {{{-0.34901960784313724, 8.051602998770539e-09, 2.700244391396486},
+        {-0.34901960784360875, -1.0658141036401503e-14, 2.7002443927466109},
+        {8.0516029987705391, -8.0516029987705391, 1789.3257118711401, -1789.3257118711397, 0.45278684143225095}},
+       23.85444241176608},
+      {{{0.00059215686274509795, 3.8547145036018651e-12, 0.087803354147175397},
+        {0.00059215686274409799, -1.3010426069826053e-18, 0.087803354191077071},
+        {0.0038547145036018646, -0.0038547145036018646, 1000, -999.99999999999989, 1}},
+       0.35121341920533439},
+  };
+  for (const ProblemAt& c : cases) {
+    DurationSet ds;
+    ASSERT_TRUE(DurationSetOf(c.p, ds));
+    ASSERT_EQ(ds.n_blocked, 1);
+    EXPECT_FALSE(ds.contains(c.T)) << c.T;
+    const double edge = ds.blocked[0].hi;
+    for (double T : {c.T, 0.5 * (ds.blocked[0].lo + edge), edge * (1 + 1e-9), edge * 1.01, edge + 1}) {
+      Profile prof;
+      const Result r = solve_for_duration(c.p, T, prof);
+      EXPECT_EQ(r == Result::Finished, ds.contains(T)) << T << ": " << to_string(r);
+      if (r == Result::Finished) EXPECT_TRUE(testing::ProfileIsValid(prof, c.p)) << T;
+    }
+  }
+}
+
 // Fuzzing (fuzz_step2): at T = 0.83 t_min the target (D = 0, p = -26375, where the
 // position tolerance is 2.6e-4) lies 1.5e-7 beyond the farthest reachable position
 // P_max(T). The slowing velocity motion's Newton search stopped within 1e-3 of the
