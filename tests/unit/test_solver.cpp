@@ -624,7 +624,9 @@ TEST(SolverTest, AHeldStartOnTheBorderIsFeasibleAgainFromWhereStepTwoOpens) {
       Profile prof;
       const Result r = solve_for_duration(c.p, T, prof);
       EXPECT_EQ(r == Result::Finished, ds.contains(T)) << T << ": " << to_string(r);
-      if (r == Result::Finished) EXPECT_TRUE(testing::ProfileIsValid(prof, c.p)) << T;
+      if (r == Result::Finished) {
+        EXPECT_TRUE(testing::ProfileIsValid(prof, c.p)) << T;
+      }
     }
   }
 }
