@@ -404,7 +404,18 @@ void run(Bytes& b, const Options& o, int n) {
   auto beyond = [](const AxisProblem& p, double duration, bool check_position) {
     return !in_supported_range(p, duration, check_position);
   };
-  const testing::SyncVerdict verdict = testing::check_sync_case(in, t, r, details, 16, beyond);
+  // Each axis is judged as fuzz_step1 judges a one-axis answer (profile_problem): by
+  // the reference checker inside the supported range, beyond it (its problem, or a
+  // motion stretched past 1e4 s) on the stored states within the range's contract
+  // (docs/reliability.md "Beyond it"). Out there the long-double reading of the
+  // phases drifts from the states a user evaluates: a ramp's double duration carries
+  // ε of its acceleration change |Δa| (a brake from a = 8.1e6: 4.1e-10 against the
+  // 1e-10 an end acceleration may miss), and every such error ε·|Δa|·T² in the
+  // position over a long motion.
+  auto validity = [](const Profile& prof, const AxisProblem& p, bool check_position) {
+    return profile_problem(prof, p, check_position);
+  };
+  const testing::SyncVerdict verdict = testing::check_sync_case(in, t, r, details, 16, beyond, validity);
   if (verdict.kind == testing::SyncVerdict::Failure) finding(verdict.why, what);
   if (r == Result::Finished && in.norm_limits && t.norm_limits_per_axis()) {
     bool beyond_norms = false;

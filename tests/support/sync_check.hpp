@@ -82,12 +82,26 @@ double reference_common_duration(const Input<N>& in, const std::vector<DurationS
   return std::numeric_limits<double>::infinity();
 }
 
+/// Judges one axis profile against its problem; empty when it is valid. The fuzz
+/// harnesses pass fuzz_check.hpp's profile_problem: the reference checker inside the
+/// supported range, beyond it the range's contract on the stored states (as
+/// fuzz_step1 judges a one-axis answer; docs/reliability.md "Beyond it").
+using AxisValidity = std::string (*)(const Profile& profile, const AxisProblem& problem, bool check_position);
+
+/// Every axis valid: by the reference checker (long-double re-integration), or by
+/// `validity` when one is given.
 template <int N>
-::testing::AssertionResult all_axes_valid(const Input<N>& in, const Trajectory<N>& t, int samples_per_phase = 8) {
+::testing::AssertionResult all_axes_valid(const Input<N>& in, const Trajectory<N>& t, int samples_per_phase = 8,
+                                          AxisValidity validity = nullptr) {
   for (int i = 0; i < in.axes(); ++i) {
+    const bool position = in.interface_of(i) == ControlInterface::Position;
+    if (validity != nullptr) {
+      const std::string e = validity(t.profile(i), axis_of(in, i), position);
+      if (!e.empty()) return ::testing::AssertionFailure() << "axis " << i << ": " << e;
+      continue;
+    }
     const ::testing::AssertionResult ok =
-        ProfileIsValid(t.profile(i), axis_of(in, i),
-                       CheckOptions{samples_per_phase, true, in.interface_of(i) == ControlInterface::Position});
+        ProfileIsValid(t.profile(i), axis_of(in, i), CheckOptions{samples_per_phase, true, position});
     if (!ok) return ::testing::AssertionFailure() << "axis " << i << ": " << ok.message();
   }
   return ::testing::AssertionSuccess();
@@ -148,10 +162,12 @@ double optimum_without_set(const Input<N>& in, int i, bool norm_per_axis) {
 /// Check the answer `r`, `t` of `calculate(in, t)` against the independent references.
 /// `beyond_range` (optional): axes beyond the supported range are held to its
 /// contract there (docs/reliability.md "Beyond it"), not to in-range precision —
-/// without it every axis is held to in-range precision.
+/// without it every axis is held to in-range precision. `validity` (optional): how each
+/// axis profile is judged (all_axes_valid; the reference checker without it).
 template <int N>
 SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r, const Validation& details,
-                            int samples_per_phase = 8, BeyondRange beyond_range = nullptr) {
+                            int samples_per_phase = 8, BeyondRange beyond_range = nullptr,
+                            AxisValidity validity = nullptr) {
   SyncVerdict v;
   const int axes = in.axes();
   const bool discrete = in.duration_discretization == DurationDiscretization::Discrete;
@@ -217,7 +233,7 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       if (!same) return fail("axis " + std::to_string(i) + ": reported duration set differs from the one-axis solver's");
     }
   }
-  const ::testing::AssertionResult valid = all_axes_valid(in, t, samples_per_phase);
+  const ::testing::AssertionResult valid = all_axes_valid(in, t, samples_per_phase, validity);
   if (!valid) return fail(valid.message());
   double longest = 0;
   for (int i = 0; i < axes; ++i) longest = std::max(longest, t.profile(i).duration());
