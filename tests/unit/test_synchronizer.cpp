@@ -489,5 +489,36 @@ TEST(SynchronizerTest, ForwardOnlyAxesWithBoundedSetsCanHaveNoCommonDuration) {
   EXPECT_EQ(calculate(in, t, &d), Result::ErrorNoCommonDuration);
 }
 
+TEST(SynchronizerTest, ALineStretchedPastTheLongestSupportedDurationHasNoCommonDuration) {
+  // fuzz_sync crash-5788dc5c…: a phase-synchronised line whose norm limits (|v| and
+  // |j| at 1e-3) make its optimum 6839207.8592 s; the control period of 1e-4 s makes
+  // that 6839207.8593 s, a stretch of 8e-5 s (1.2e-11 of it, so within 1e-9 T).
+  // No axis is stretched beyond tolerance::kMaxDuration (docs/errors.md): the answer
+  // is ErrorNoCommonDuration naming the duration, as for time synchronisation, not
+  // step 2's refusal of the stretch reported as ErrorOutOfRange.
+  Input<6> in;
+  in.synchronization = Synchronization::Phase;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 0.0001;
+  in.norm_limits = NormLimits{0.001, 10.556729942333291, 0.001};
+  in.current_position << 0, 1, 2, 3, 4, 5;
+  in.current_velocity << -0.0, -0.0018483728495273333, -0.0, -0.0, -0.0, -0.0016744083460424077;
+  in.current_acceleration << 0, 0.1594437936636918, 0, 0, 0, 0.14443731896593254;
+  in.target_position = in.current_position;
+  in.max_velocity << 0.023554613906414654, 0.017456854689980372, 0.023554613906414654, 0.023554613906414654,
+      0.023554613906414654, 0.01581385660151163;
+  in.max_acceleration << 0.48123027439974203, 0.35665059108983688, 0.48123027439974203, 0.48123027439974203,
+      0.48123027439974203, 0.3230834766343228;
+  in.max_jerk << 231.58257699885104, 171.63106181499242, 231.58257699885104, 231.58257699885104,
+      231.58257699885104, 155.4775501147578;
+  in.min_velocity = Vector<6>(-in.max_velocity);
+  in.min_acceleration = Vector<6>(-in.max_acceleration);
+  Trajectory<6> t;
+  Validation d;
+  EXPECT_EQ(calculate(in, t, &d), Result::ErrorNoCommonDuration) << describe(d);
+  EXPECT_EQ(d.field, Field::Duration);
+  EXPECT_GT(d.value, tolerance::kMaxDuration);
+}
+
 }  // namespace
 }  // namespace softmotion

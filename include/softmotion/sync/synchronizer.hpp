@@ -286,7 +286,12 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
         T = set.next_feasible(T);
       }
       if (!std::isfinite(T)) return fail(Result::ErrorNoCommonDuration, Field::MinimumDuration, -1, T);
-      if (T > tolerance::kMaxDuration && std::fabs(T - line.duration()) > 1e-9 * T) {
+      // The line is not stretched beyond the longest supported duration, as no axis
+      // is below; whether it must be stretched is `lasts`, as there: a discrete
+      // duration 8e-5 s past an optimum of 6.8e6 s (1.2e-11 of it, a period of 1e-4 s)
+      // is a stretch, which step 2 refuses beyond kMaxDuration (fuzzing: that refusal
+      // was reported as ErrorOutOfRange).
+      if (T > tolerance::kMaxDuration && !lasts(line.duration(), T)) {
         return fail(Result::ErrorNoCommonDuration, Field::Duration, -1, T);
       }
       if (!detail::accepts(set, line.duration(), T) ||
