@@ -25,6 +25,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "fuzz_check.hpp"
 #include "fuzz_input.hpp"
@@ -274,6 +275,50 @@ bool phase_beyond_range(const Input<N>& in, const detail::LineProblem<N>& lp, do
   return false;
 }
 
+/// The motion lasts longer than the supported range's 1e4 s (docs/reliability.md),
+/// by the independent references: the straight line's next feasible duration (a
+/// phase-synchronised line), or an axis's own optimum, the common duration the scan
+/// of the one-axis duration sets finds for the synchronised axes, an axis's next
+/// feasible duration at minimum_duration (None); or an axis the one-axis solver
+/// itself refuses with ErrorOutOfRange where fuzz_step1 allows it (no profile at any
+/// duration up to 1e4 s: out_of_range_allowed). Each axis problem as the calculation
+/// solves it (norm limits per axis when a phase request is not a line).
+template <int N>
+bool lasts_beyond_range(const Input<N>& in) {
+  const double longest = 1e4;
+  bool all_position = true;
+  for (int i = 0; i < in.axes(); ++i) all_position = all_position && in.interface_of(i) == ControlInterface::Position;
+  detail::LineProblem<N> lp;
+  if (in.synchronization == Synchronization::Phase && all_position && detail::make_line<N>(in, lp)) {
+    Profile prof;
+    DurationSet set;
+    if (solve_min_time(lp.line, prof, &set) != Result::Finished) return out_of_range_allowed(lp.line);
+    return set.next_feasible(std::fmax(set.t_min, in.minimum_duration)) > longest;
+  }
+  const bool norm_per_axis = in.synchronization == Synchronization::Phase && in.norm_limits;
+  std::vector<DurationSet> sets;
+  std::vector<int> synced;
+  for (int i = 0; i < in.axes(); ++i) {
+    sets.push_back(testing::reference_set(in, i, norm_per_axis));
+    if (!std::isfinite(sets.back().t_min)) {  // the one-axis solver refused it
+      AxisProblem ap = detail::axis_problem(in, i);
+      if (norm_per_axis) detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
+      const bool refused_beyond = in.interface_of(i) == ControlInterface::Position ? out_of_range_allowed(ap)
+                                                                                   : velocity_out_of_range_allowed(ap);
+      if (refused_beyond) return true;
+      continue;
+    }
+    if (sets.back().t_min > longest) return true;
+    if (in.synchronization == Synchronization::None &&
+        sets.back().next_feasible(std::fmax(sets.back().t_min, in.minimum_duration)) > longest) {
+      return true;
+    }
+    if (detail::synchronised(in, i)) synced.push_back(i);
+  }
+  return in.synchronization != Synchronization::None && !synced.empty() &&
+         testing::reference_common_duration(in, sets, synced) > longest;
+}
+
 template <int N>
 void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& what) {
   const ::testing::AssertionResult valid = testing::all_axes_valid(in, t, 16);
@@ -374,8 +419,11 @@ void run(Bytes& b, const Options& o, int n) {
                        r == Result::ErrorDurationInfeasible)) {
       for (int i = 0; i < in.axes() && !explained; ++i) explained = !in_supported_range(detail::axis_problem(in, i), 0);
       explained = explained || (r == Result::ErrorNoCommonDuration && details.value > tolerance::kMaxDuration);
-      // A minimum duration beyond 1e4 s is a motion beyond the supported range too.
-      explained = explained || (r == Result::ErrorOutOfRange && in.minimum_duration > 1e4);
+      // A minimum duration beyond 1e4 s is a motion beyond the supported range too,
+      // and so is one that lasts longer by the references (lasts_beyond_range: an
+      // axis stretched to the 3.3e5 s of another, a forward-only-like axis with
+      // v_min = -2e-3 whose next feasible duration is its way back).
+      explained = explained || (r == Result::ErrorOutOfRange && (in.minimum_duration > 1e4 || lasts_beyond_range(in)));
     }
     if (!explained) finding(std::string("valid input answered with ") + to_string(r) + " (" + describe(details) + ")", what);
     if (details.code != r) finding("details carry another code than the result", what);
