@@ -8,6 +8,7 @@ add_library(softmotion
   solver/candidate.cpp
   solver/family_cruise.cpp
   solver/family_udu.cpp
+  solver/line_axis.cpp
   solver/lone_axis.cpp
   solver/prepared.cpp
   solver/rest_to_rest.cpp

@@ -321,9 +321,19 @@ bool lasts_beyond_range(const Input<N>& in) {
 
 template <int N>
 void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& what) {
-  const ::testing::AssertionResult valid = testing::all_axes_valid(in, t, 16);
-  if (!valid) finding(std::string("phase: ") + valid.message(), what);
   const double T = t.duration();
+  detail::LineProblem<N> lp;
+  if (!detail::make_line<N>(in, lp)) finding("phase synchronised but make_line refuses the data", what);
+  // Beyond the supported range (the line's problem or an axis's, or T > 1e4 s) every
+  // axis is judged on its stored states within the range's contract, as fuzz_step1
+  // judges a one-axis answer there (own_arithmetic_problem): the axes follow the
+  // line's stored states (detail::write_line_axis), from which the long-double
+  // reading of their phases drifts by ε·|Δa| in the acceleration and ε·|Δa|·T² in
+  // the position (a brake from a = -4.4e6 at a jerk of 9.4e7, then 5.5e5 s: the
+  // phases read in long double end at a = -5.2e-10 against the 1e-10 allowed).
+  const bool beyond = phase_beyond_range(in, lp, T);
+  const ::testing::AssertionResult valid = testing::all_axes_valid(in, t, 16, beyond ? &own_arithmetic_problem : nullptr);
+  if (!valid) finding(std::string("phase: ") + valid.message(), what);
   for (int i = 0; i < in.axes(); ++i) {
     if (!close(t.profile(i).duration(), T)) finding("phase: axis " + std::to_string(i) + " does not last T", what);
   }
@@ -334,8 +344,6 @@ void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& 
   } else if (!(T >= in.minimum_duration * (1 - 1e-12))) {
     finding("phase: T below minimum_duration", what);
   }
-  detail::LineProblem<N> lp;
-  if (!detail::make_line<N>(in, lp)) finding("phase synchronised but make_line refuses the data", what);
   const int n = in.axes();
   Vector<N> p = Vector<N>::Zero(n), v = p, a = p, j = p;
   const double scale = 1 + in.current_position.norm() + (in.target_position - in.current_position).norm() +
@@ -347,7 +355,6 @@ void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& 
   // 7e5 s: 0.03 off the line at a scale of 10), so the line holds within the sum
   // of the axes' carried rounding as well (the off-line part of the error vector is
   // at most its norm).
-  const bool beyond = phase_beyond_range(in, lp, T);
   for (int k = 0; k <= 256; ++k) {
     const double tk = T * k / 256.0;
     t.at_time(tk, p, v, a, j);

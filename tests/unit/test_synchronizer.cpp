@@ -520,5 +520,49 @@ TEST(SynchronizerTest, ALineStretchedPastTheLongestSupportedDurationHasNoCommonD
   EXPECT_GT(d.value, tolerance::kMaxDuration);
 }
 
+TEST(SynchronizerTest, PhaseSynchronisedAxesFollowTheLinesStoredStates) {
+  // fuzz_sync crash-5b5d1e80…, inside the supported range: the line brakes from
+  // a = -29 to its limit, its ramp into a 7314.76-s cruise ends at a = 0 exactly,
+  // and the axes' start accelerations are u_i times the line's only within the
+  // collinearity test (the direction comes from a displacement of 5e-3 between
+  // positions near 1). Each axis integrated on its own ended that ramp at 2.8e-13
+  // and the cruise carried it 7.4e-6 off the target (tolerance 1e-8). The stored
+  // states, which at_time evaluates, must reach every target and stay on the line.
+  Input<2> in;
+  in.synchronization = Synchronization::Phase;
+  in.minimum_duration = 7314.8638132295719;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 0.001;
+  in.current_position << 1.0000000000000001e-15, 1.0000000000000011;
+  in.current_velocity << -0.11490904389715605, 0.11961889128500275;
+  in.current_acceleration << 20.057532977076981, -20.879643370609486;
+  in.target_position << -0.0035767499099377876, 1.00372335235;
+  in.target_velocity << -0.17545174138067898, 0.18264308940524815;
+  in.target_acceleration << 0, -0.0;
+  in.max_velocity << 0.17545174138067901, 0.18264308940524815;
+  in.max_acceleration << 6.9276680861291364, 7.2116166626095621;
+  in.max_jerk << 692.76680861291356, 721.16166626095628;
+  in.min_velocity = Vector<2>(-0.17545174138067898, -0.18264308940524818);
+  in.min_acceleration = Vector<2>(-6.9276680861291364, -7.2116166626095621);
+  Trajectory<2> t;
+  ASSERT_EQ(calculate(in, t), Result::Finished);
+  ASSERT_EQ(t.synchronization(), Synchronization::Phase);
+  for (int i = 0; i < 2; ++i) {
+    const State& e = t.profile(i).end_state();
+    EXPECT_NEAR(e.position, in.target_position[i], tolerance::scaled(tolerance::kPosition, 1.0)) << "axis " << i;
+    EXPECT_NEAR(e.velocity, in.target_velocity[i], tolerance::kVelocity) << "axis " << i;
+    EXPECT_NEAR(e.acceleration, 0.0, tolerance::kAcceleration) << "axis " << i;
+    EXPECT_TRUE(testing::ProfileIsValid(t.profile(i), detail::axis_problem(in, i))) << "axis " << i;
+  }
+  // On the line: the displacement from the start parallel to the target's.
+  const Vector<2> d = in.target_position - in.current_position;
+  for (int k = 0; k <= 64; ++k) {
+    Vector<2> p, v, a, j;
+    t.at_time(t.duration() * k / 64, p, v, a, j);
+    const Vector<2> x = p - in.current_position;
+    EXPECT_LE(std::fabs(x[0] * d[1] - x[1] * d[0]) / d.norm(), 1e-10) << "t = " << t.duration() * k / 64;
+  }
+}
+
 }  // namespace
 }  // namespace softmotion

@@ -107,4 +107,17 @@ bool make_line(const Input<N>& in, LineProblem<N>& out) noexcept {
   return l.max_velocity > 0;
 }
 
+/// Axis `out` of a phase-synchronised motion, x(t) = start.position + u s(t) for the
+/// line's profile `line` (which starts at s = 0): the line's phases with their jerks
+/// times u, and as the state at the end of each phase the line's stored state times
+/// u. The axis follows the line's states rather than integrating its own start: its
+/// start values are u times the line's only within the collinearity test
+/// (kCollinearTolerance), and where the line's ramp ends at a = 0 exactly
+/// (accumulate_acceleration) the axis's own integration would end at that residue,
+/// which a cruise of T carries into ½ δa T² (2.8e-13 over 7315 s: 7.4e-6 off the
+/// target inside the supported range; fuzzing). The states therefore depart from
+/// the exact integration of the axis's phases (Profile's invariant) by the start's
+/// off-line part and the rounding of one product each.
+SOFTMOTION_API void write_line_axis(const Profile& line, const State& start, double u, Profile& out) noexcept;
+
 }  // namespace softmotion::detail

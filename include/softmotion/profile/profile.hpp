@@ -43,6 +43,9 @@ struct ProfileWriter;  // the solver's closed forms, which integrate their phase
 /// Class invariant: the state at the start of every phase is the exact
 /// integration of the previous phases (stored once, so `at_time` evaluates a
 /// single cubic — ALGORITHM.md §1). Phases of zero duration are not stored.
+/// (One exception: an axis of a phase-synchronised motion stores its line's states
+/// scaled onto it, which differ from its own integration by the rounding of the
+/// data's collinearity: detail::write_line_axis.)
 /// The profile holds no heap memory; copying it is a memcpy.
 class Profile {
  public:

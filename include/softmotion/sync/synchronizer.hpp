@@ -300,11 +300,8 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
         return no_solution(Field::None, -1, T);
       }
       for (int i = 0; i < n; ++i) {
-        Profile& p = Access::profile(traj, i);
-        p.reset(State{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]});
-        const double ui = lp.u[i];
-        for (int k = 0; k < line.phase_count(); ++k) p.append(line.phase(k).duration, ui * line.phase(k).jerk);
-        p.set_brake_phase_count(line.brake_phase_count());
+        detail::write_line_axis(line, State{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]},
+                                lp.u[i], Access::profile(traj, i));
         Access::set(traj, i) = set;
         Access::set_known(traj, i, true);
         Access::min_durations(traj)[i] = line.duration();
