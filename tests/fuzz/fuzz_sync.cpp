@@ -10,7 +10,8 @@
 //  * a valid one gets Finished or a code its data explain: ErrorPositionUnreachable
 //    or ErrorNoCommonDuration only with a forward-only axis, ErrorDurationInfeasible
 //    only with None, a minimum duration and a forward-only axis, a -1xx code only when
-//    norm limits make the straight line's (or an axis's) own target invalid;
+//    the straight line's own target is invalid (its combined limits, or the norm
+//    limits), or norm limits make an axis's own target invalid;
 //  * a trajectory passes the property tests' checker (tests/support/sync_check.hpp:
 //    every axis valid, synchronised axes lasting T*, T* equal to an independent scan
 //    of the duration sets, or the smallest common multiple of the control period);
@@ -195,15 +196,31 @@ bool has_forward_only(const Input<N>& in) {
   return false;
 }
 
-/// A -1xx code for input that validate() accepted: only norm limits that make the
-/// line's own target (or, per axis, norm/sqrt(n)) invalid explain it.
+/// The calculation plans one straight line (`lp`): a phase request, every axis
+/// position-controlled, collinear data (detail::make_line).
 template <int N>
-bool norm_limits_explain(const Input<N>& in) {
-  if (!in.norm_limits) return false;
+bool phase_line(const Input<N>& in, detail::LineProblem<N>& lp) {
+  if (in.synchronization != Synchronization::Phase) return false;
+  for (int i = 0; i < in.axes(); ++i) {
+    if (in.interface_of(i) != ControlInterface::Position) return false;
+  }
+  return detail::make_line<N>(in, lp);
+}
+
+/// A -1xx code `r` for input that validate() accepted: only a straight line whose own
+/// target is invalid with that code (a phase request on collinear data: the line's
+/// limits are the axes' combined, min_i limit_i/|u_i|, and the norm limits, so its
+/// target can be unreachable when no axis's is: axis 0's velocity limit 1e-3 with
+/// axis 4's jerk 0.23 along u_4 = 0.39), or norm limits that make an axis's
+/// (norm/sqrt(n)) invalid explain it.
+template <int N>
+bool line_or_norm_limits_explain(const Input<N>& in, Result r) {
   detail::LineProblem<N> lp;
-  if (in.synchronization == Synchronization::Phase && detail::make_line<N>(in, lp) && !validate(lp.line).ok()) {
+  if (phase_line(in, lp) &&
+      validate(lp.line).code == r) {
     return true;
   }
+  if (!in.norm_limits) return false;
   for (int i = 0; i < in.axes(); ++i) {
     AxisProblem ap = detail::axis_problem(in, i);
     detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
@@ -286,10 +303,8 @@ bool phase_beyond_range(const Input<N>& in, const detail::LineProblem<N>& lp, do
 template <int N>
 bool lasts_beyond_range(const Input<N>& in) {
   const double longest = 1e4;
-  bool all_position = true;
-  for (int i = 0; i < in.axes(); ++i) all_position = all_position && in.interface_of(i) == ControlInterface::Position;
   detail::LineProblem<N> lp;
-  if (in.synchronization == Synchronization::Phase && all_position && detail::make_line<N>(in, lp)) {
+  if (phase_line(in, lp)) {
     Profile prof;
     DurationSet set;
     if (solve_min_time(lp.line, prof, &set) != Result::Finished) return out_of_range_allowed(lp.line);
@@ -417,7 +432,7 @@ void run(Bytes& b, const Options& o, int n) {
       case Result::ErrorDurationInfeasible:
         explained = in.synchronization == Synchronization::None && in.minimum_duration > 0 && has_forward_only(in);
         break;
-      default: explained = is_input_error(r) && norm_limits_explain(in); break;
+      default: explained = is_input_error(r) && line_or_norm_limits_explain(in, r); break;
     }
     // Beyond the supported range a clear code is the contract (docs/reliability.md):
     // the motion cannot be computed within the tolerances, or the common duration
@@ -436,10 +451,8 @@ void run(Bytes& b, const Options& o, int n) {
     if (details.code != r) finding("details carry another code than the result", what);
     if (r != Result::ErrorNoCommonDuration) return;
     // The straight line's set is not stored when it has no duration at all.
-    bool all_position = true;
-    for (int i = 0; i < in.axes(); ++i) all_position = all_position && in.interface_of(i) == ControlInterface::Position;
     detail::LineProblem<N> lp;
-    if (in.synchronization == Synchronization::Phase && all_position && detail::make_line<N>(in, lp)) return;
+    if (phase_line(in, lp)) return;
   }
   if (r == Result::Finished) {
     if (!std::isfinite(t.duration()) || t.duration() < 0) finding("duration " + number(t.duration()), what);
