@@ -45,11 +45,18 @@ std::string dump(const Input<N>& in) {
 /// reference the synchronisation is checked against; independent of which sets
 /// `calculate` chose to compute).
 /// `norm_per_axis`: the calculation applied norm limits per axis (a Phase request
-/// that fell back to Time: detail::apply_norm_per_axis), so the reference does too.
+/// that fell back to Time: detail::apply_norm_per_axis), so the reference does too
+/// (solved_problem: axis i's problem as the calculation solves it).
 template <int N>
-DurationSet reference_set(const Input<N>& in, int i, bool norm_per_axis = false) {
+AxisProblem solved_problem(const Input<N>& in, int i, bool norm_per_axis) {
   AxisProblem ap = axis_of(in, i);
   if (norm_per_axis && in.norm_limits) detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
+  return ap;
+}
+
+template <int N>
+DurationSet reference_set(const Input<N>& in, int i, bool norm_per_axis = false) {
+  const AxisProblem ap = solved_problem(in, i, norm_per_axis);
   Profile prof;
   DurationSet set;
   const Result r = in.interface_of(i) == ControlInterface::Velocity
@@ -150,8 +157,7 @@ using BeyondRange = bool (*)(const AxisProblem& problem, double duration, bool c
 /// it needs no set), NaN when it fails.
 template <int N>
 double optimum_without_set(const Input<N>& in, int i, bool norm_per_axis) {
-  AxisProblem ap = axis_of(in, i);
-  if (norm_per_axis && in.norm_limits) detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
+  const AxisProblem ap = solved_problem(in, i, norm_per_axis);
   Profile prof;
   const Result r = in.interface_of(i) == ControlInterface::Velocity
                        ? solve_velocity(ap.current, ap.target.velocity, ap.target.acceleration, ap.limits, prof)
@@ -206,9 +212,26 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
     return v;
   }
   if (r != Result::Finished) return fail(std::string(to_string(r)) + " " + describe(details));
+  // Beyond the supported range (docs/reliability.md "Beyond it"): `beyond_at(i, T)`,
+  // axis i's problem, or a motion of T for it, lies beyond it; `step2_finishes(i, T)`,
+  // its step 2 (the problem as the calculation solves it) answers a profile of T.
+  auto beyond_at = [&](int i, double T) {
+    return beyond_range != nullptr &&
+           beyond_range(solved_problem(in, i, norm_per_axis), T, in.interface_of(i) == ControlInterface::Position);
+  };
+  auto step2_finishes = [&](int i, double T) {
+    const AxisProblem ap = solved_problem(in, i, norm_per_axis);
+    Profile prof;
+    const Result r2 = in.interface_of(i) == ControlInterface::Velocity
+                          ? solve_velocity_for_duration(ap.current, ap.target.velocity, ap.target.acceleration,
+                                                        ap.limits, T, prof)
+                          : solve_for_duration(ap, T, prof);
+    return r2 == Result::Finished;
+  };
   for (int i = 0; i < axes; ++i) {
     const DurationSet& got = t.duration_set(i);
     const DurationSet& ref = sets[static_cast<std::size_t>(i)];
+    bool adopt_optimum = false;
     auto same_optimum = [](double a, double b) { return std::fabs(a - b) <= 1e-12 * (1 + b); };
     if (t.synchronization() != Synchronization::Phase && !same_optimum(got.t_min, ref.t_min)) {
       // Beyond the supported range time-optimality is not promised, and the one-axis
@@ -216,13 +239,11 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       // compares them only inside the range: a start at -2.6e5 against an
       // acceleration limit of 0.96, 6.8e5 s, with 1.4e-11 between them). There the
       // optimum calculate() reports must be one of the two.
-      AxisProblem ap = axis_of(in, i);
-      if (norm_per_axis && in.norm_limits) detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
-      const bool position = in.interface_of(i) == ControlInterface::Position;
-      const bool beyond = beyond_range && beyond_range(ap, std::fmax(got.t_min, ref.t_min), position);
-      if (!beyond || !same_optimum(got.t_min, optimum_without_set(in, i, norm_per_axis))) {
+      if (!beyond_at(i, std::fmax(got.t_min, ref.t_min)) ||
+          !same_optimum(got.t_min, optimum_without_set(in, i, norm_per_axis))) {
         return fail("axis " + std::to_string(i) + ": independent_min_duration differs from the one-axis solver's");
       }
+      adopt_optimum = true;
     }
     // A set the calculation reports must be the one-axis solver's (blocked intervals included).
     if (t.synchronization() != Synchronization::Phase && t.has_duration_set(i)) {
@@ -232,6 +253,11 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       }
       if (!same) return fail("axis " + std::to_string(i) + ": reported duration set differs from the one-axis solver's");
     }
+    // The scans below then start this axis at the optimum the calculation reported:
+    // the set's own t_min can be an isolated point step 2 refuses (a start at
+    // a = -2.5e5 against a_max = 0.92, displacement -8.6e9: t_min 136602.142 s, then
+    // blocked up to 136602.642 s, the optimum without the set).
+    if (adopt_optimum) sets[static_cast<std::size_t>(i)].t_min = got.t_min;
   }
   const ::testing::AssertionResult valid = all_axes_valid(in, t, samples_per_phase, validity);
   if (!valid) return fail(valid.message());
@@ -244,8 +270,16 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
     for (int i = 0; i < axes; ++i) {
       const double own = t.independent_min_durations()[i];
       const double expected = in.minimum_duration > own ? sets[static_cast<std::size_t>(i)].next_feasible(in.minimum_duration) : own;
-      if (!close(t.profile(i).duration(), expected)) {
-        std::snprintf(buf, sizeof buf, "axis %d lasts %.17g, expected %.17g", i, t.profile(i).duration(), expected);
+      const double d = t.profile(i).duration();
+      // Beyond the supported range the set and step 2 may disagree near an edge
+      // (fuzz_step2 compares them only inside it). Where step 2 refuses the set's next
+      // feasible duration, calculate() steps past it, at most 4 times by 1e-9 T +
+      // 1e-12 (its None branch), so within 5e-9 (1 + T): 1.3e-5 s past 6560.05 s for
+      // a start at v = v_max = 5.2e5 (fuzzing).
+      const bool stepped = d > expected && d - expected <= 5e-9 * (1 + expected) && beyond_at(i, d) &&
+                           !step2_finishes(i, expected);
+      if (!close(d, expected) && !stepped) {
+        std::snprintf(buf, sizeof buf, "axis %d lasts %.17g, expected %.17g", i, d, expected);
         return fail(buf);
       }
     }
@@ -281,6 +315,10 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
     for (double k = std::ceil(Tc / dt - 1e-9); k * dt < T - 0.5 * dt; k += 1) {
       bool all = true;
       for (int i : synced) all = all && detail::accepts(sets[static_cast<std::size_t>(i)], sets[static_cast<std::size_t>(i)].t_min, k * dt);
+      // Beyond the supported range a multiple the sets accept but some axis's step 2
+      // refuses (as above) is not common: at 519689.840 s, the first multiple of 4 ms
+      // after an optimum of 519689.837 s for starts at 1.3e5 against 2e5.
+      for (int i : synced) all = all && !(beyond_at(i, k * dt) && !step2_finishes(i, k * dt));
       if (all) {
         std::snprintf(buf, sizeof buf, "the smaller multiple %.17g is common (T* = %.17g)", k * dt, T);
         return fail(buf);
