@@ -48,6 +48,19 @@ struct Mirror {
 
 bool three_phase(const Problem1& q, double T, const Tolerances& tol, double s, double t1, double j1, double t2,
                  double t3, double j3, Candidate& out) noexcept {
+  // A ramp of negative length (a start acceleration rounded past the peak: a brake
+  // that ends 1.2e-15 above a_max = 1e-3, before a ramp at a reduced jerk of 2.5e-7)
+  // is dropped by push; its length comes off the hold, so that the phases still
+  // last T (it was dropped alone, and the profile lasted 4.8e-9 s longer than its
+  // 57511.671 s: off the control period's grid, fuzz_sync).
+  if (t1 < 0) {
+    t2 += t1;
+    t1 = 0;
+  }
+  if (t3 < 0) {
+    t2 += t3;
+    t3 = 0;
+  }
   out.n = 0;
   out.family = Family::Velocity;
   out.push(t1, s * j1);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "softmotion/core/tolerance.hpp"
 #include "softmotion/solver/solver.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference.hpp"
@@ -629,6 +630,24 @@ TEST(SolverTest, AHeldStartOnTheBorderIsFeasibleAgainFromWhereStepTwoOpens) {
       }
     }
   }
+}
+
+// Fuzzing (fuzz_sync crash-262b5b0d…, axis 3, beyond the supported range): the
+// brake from a = -29.7 ends at a = 0.0010000000000012221, 1.2e-15 above a_max =
+// 1e-3; the reduced-jerk shape at T = 57511.671 s then starts with a ramp of
+// (a_max - a0) / 2.5e-7 = -4.8e-9 s, which push dropped alone, and the profile lasted
+// 57511.671000004812 s: 4.8e-9 s off the control period's grid of the synchronised
+// axes. Its length comes off the hold now; the profile lasts T.
+TEST(SolverTest, VelocityDurationsLastTWhenARampRoundsToANegativeLength) {
+  const State start{3, -4.5238377519015422, -29.728076655353004};
+  const AxisLimits l{6.6200166682599741, -6.6200166682599741, 0.001, -0.1000562321184961, 8.6614499554995241};
+  const double T = 57511.671000000002;
+  Profile prof;
+  ASSERT_EQ(solve_velocity_for_duration(start, 0.0, 0.0, l, T, prof), Result::Finished);
+  EXPECT_NEAR(prof.duration(), T, 4 * std::nextafter(T, 2 * T) - 4 * T);
+  for (int k = 0; k < prof.phase_count(); ++k) EXPECT_GT(prof.phase(k).duration, 0.0) << k;
+  EXPECT_NEAR(prof.end_state().velocity, 0.0, tolerance::scaled(tolerance::kVelocity, 6.6200166682599741));
+  EXPECT_NEAR(prof.end_state().acceleration, 0.0, tolerance::kAcceleration);
 }
 
 // Fuzzing (fuzz_step2): at T = 0.83 t_min the target (D = 0, p = -26375, where the
