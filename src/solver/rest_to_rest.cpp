@@ -242,13 +242,15 @@ bool rest_to_rest_candidate(const Problem1& q, Candidate& c, RestToRestTimes* ti
 }
 
 // rest_to_rest_lane's body, inlined into both of its callers here.
+// (kAtRest: the caller has seen both ends at rest.)
+template <bool kAtRest>
 #if defined(__GNUC__) || defined(__clang__)
 __attribute__((always_inline))
 #endif
 inline bool answer_at_rest(const AxisProblem& problem, Profile& profile, Result& result) noexcept {
   const State& s = problem.current;
   const State& f = problem.target;
-  if (s.velocity != 0 || s.acceleration != 0 || f.velocity != 0 || f.acceleration != 0) return false;
+  if (!kAtRest && (s.velocity != 0 || s.acceleration != 0 || f.velocity != 0 || f.acceleration != 0)) return false;
   const AxisLimits& L = problem.limits;
   detail::Problem1 q{};
   q.v_max = L.max_velocity;
@@ -276,7 +278,7 @@ inline bool answer_at_rest(const AxisProblem& problem, Profile& profile, Result&
 }
 
 bool rest_to_rest_lane(const AxisProblem& problem, Profile& profile, Result& result) noexcept {
-  return answer_at_rest(problem, profile, result);
+  return answer_at_rest<false>(problem, profile, result);
 }
 
 Result solve_lone_rest_to_rest(const AxisProblem& p, Profile& profile, PreparedAxis& keep) noexcept {
@@ -284,7 +286,7 @@ Result solve_lone_rest_to_rest(const AxisProblem& p, Profile& profile, PreparedA
   // the limits and positions imply everything validate() asks of such a problem.
   keep.ready = false;  // as solve_min_time_keep leaves it on this lane
   Result r = Result::Finished;
-  if (answer_at_rest(p, profile, r)) return r;
+  if (answer_at_rest<true>(p, profile, r)) return r;
   return solve_lone_axis_moving(p, false, profile, keep);
 }
 
