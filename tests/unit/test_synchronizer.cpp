@@ -520,6 +520,31 @@ TEST(SynchronizerTest, ALineStretchedPastTheLongestSupportedDurationHasNoCommonD
   EXPECT_GT(d.value, tolerance::kMaxDuration);
 }
 
+TEST(SynchronizerTest, ARefusalBeyondTheSupportedDurationNamesTheDuration) {
+  // fuzz_sync regression input: a phase-synchronised line braking from a = 1995
+  // (a_max = 177.6) to rest, at a minimum duration of 1e6 s, far beyond the supported
+  // 1e4 s. Step 2 refuses there, and the refusal is ErrorOutOfRange on the duration,
+  // with its value; it used to name target_position and print the duration as its
+  // value ("the motion for target_position = 1000000").
+  Input<2> in;
+  in.synchronization = Synchronization::Phase;
+  in.minimum_duration = 1e6;
+  in.current_position << 1e-15, 1.0000000000000011;
+  in.current_velocity << 7.0710678118654763e-16, 7.0710678118654763e-16;
+  in.current_acceleration << 1995.2623149688768, 1995.2623149688768;
+  in.target_position << -0.1776171929290892, 0.82238280707091094;
+  in.max_velocity << 177.61719292909004, 177.61719292909004;
+  in.max_acceleration << 177.61719292909004, 177.61719292909004;
+  in.max_jerk << 11206.887238456475, 11206.887238456475;
+  Trajectory<2> t;
+  Validation d;
+  ASSERT_EQ(calculate(in, t, &d), Result::ErrorOutOfRange) << describe(d);
+  EXPECT_EQ(d.field, Field::Duration);
+  EXPECT_EQ(d.axis, -1);
+  EXPECT_GE(d.value, 1e6);
+  EXPECT_NE(describe(d).find("duration = "), std::string::npos) << describe(d);
+}
+
 TEST(SynchronizerTest, PhaseSynchronisedAxesFollowTheLinesStoredStates) {
   // fuzz_sync crash-5b5d1e80…, inside the supported range: the line brakes from
   // a = -29 to its limit, its ramp into a 7314.76-s cruise ends at a = 0 exactly,

@@ -248,11 +248,17 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
   const int n = in.axes();
   // A refusal no step explains: beyond the supported range (some axis's problem,
   // or a motion of T) double precision's limit, ErrorOutOfRange; inside it a bug.
+  // Beyond the supported range a refusal is ErrorOutOfRange, named after what lies
+  // beyond it: the duration itself, or the first axis whose motion does, with its
+  // target position (the duration used to be printed as that axis's target_position).
   auto no_solution = [&](Field f, int axis, double T) noexcept {
-    bool beyond = T > 1e4;
-    for (int i = 0; i < n && !beyond; ++i) beyond = detail::beyond_supported_range(detail::axis_problem(in, i), 0);
-    return fail(beyond ? Result::ErrorOutOfRange : Result::ErrorNoSolution, beyond ? Field::TargetPosition : f,
-                axis, T);
+    if (T > 1e4) return fail(Result::ErrorOutOfRange, Field::Duration, -1, T);  // the supported durations
+    for (int i = 0; i < n; ++i) {
+      if (detail::beyond_supported_range(detail::axis_problem(in, i), 0)) {
+        return fail(Result::ErrorOutOfRange, Field::TargetPosition, i, in.target_position[i]);
+      }
+    }
+    return fail(Result::ErrorNoSolution, f, axis, T);
   };
   if constexpr (N == Dynamic) {
     if (traj.axes() != n) traj.resize(n);
