@@ -312,17 +312,52 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       return fail(text);
     }
     const double Tc = reference_common_duration(in, sets, synced);
-    for (double k = std::ceil(Tc / dt - 1e-9); k * dt < T - 0.5 * dt; k += 1) {
+    // The scan is bounded (fuzz_sync timeouts: T* = 287710 s, a period of 1e-6 s
+    // and a reference of 490 s are 2.9e11 multiples, each with step-2 solves beyond
+    // the range). A multiple some set refuses jumps to that set's next feasible
+    // duration (its blocked interval's end: the multiples between are refused too),
+    // so inside the supported range, where every multiple the sets accept is a
+    // failure, the scan takes at most one step per blocked interval (at most
+    // 7 axes x 10) plus one, exactly as before. Only beyond the range does a
+    // multiple the sets accept need step 2 (below), and there at most
+    // kMaxStep2Probes of them are probed, the first ones after the reference:
+    // time-optimality is not promised beyond the range, and a calculation that
+    // skips a common multiple is still caught when that multiple is among the
+    // first 256 (each probe is up to 7 step-2 solves, ~1e-5 s beyond the range).
+    constexpr int kMaxStep2Probes = 256;
+    constexpr int kMaxSteps = 4096;  // jumps + probes: 70 + 256 and their interleaving, with margin
+    int probes = 0;
+    double k = std::ceil(Tc / dt - 1e-9);
+    for (int step = 0; step < kMaxSteps && probes < kMaxStep2Probes && k * dt < T - 0.5 * dt; ++step) {
+      const double c = k * dt;
       bool all = true;
-      for (int i : synced) all = all && detail::accepts(sets[static_cast<std::size_t>(i)], sets[static_cast<std::size_t>(i)].t_min, k * dt);
+      double next = c;
+      for (int i : synced) {
+        const DurationSet& s = sets[static_cast<std::size_t>(i)];
+        if (!detail::accepts(s, s.t_min, c)) {
+          all = false;
+          next = std::max(next, s.next_feasible(c));
+        }
+      }
+      if (!all) {
+        if (!std::isfinite(next)) break;
+        k = std::max(k + 1, std::ceil(next / dt - 1e-9));
+        continue;
+      }
       // Beyond the supported range a multiple the sets accept but some axis's step 2
       // refuses (as above) is not common: at 519689.840 s, the first multiple of 4 ms
       // after an optimum of 519689.837 s for starts at 1.3e5 against 2e5.
-      for (int i : synced) all = all && !(beyond_at(i, k * dt) && !step2_finishes(i, k * dt));
+      bool beyond = false;
+      for (int i : synced) beyond = beyond || beyond_at(i, c);
+      if (beyond) {
+        ++probes;
+        for (int i : synced) all = all && !(beyond_at(i, c) && !step2_finishes(i, c));
+      }
       if (all) {
-        std::snprintf(buf, sizeof buf, "the smaller multiple %.17g is common (T* = %.17g)", k * dt, T);
+        std::snprintf(buf, sizeof buf, "the smaller multiple %.17g is common (T* = %.17g)", c, T);
         return fail(buf);
       }
+      k += 1;
     }
     return v;
   }
