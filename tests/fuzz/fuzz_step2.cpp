@@ -52,6 +52,19 @@ void check(Bytes& b, const Options& o, const AxisProblem& p0, bool velocity) {
       if (r != Result::ErrorInvalidDuration) finding(std::string("invalid duration answered with ") + to_string(r), at);
       continue;
     }
+    // Beyond the supported range step 1's reachability test of a forward-only axis is
+    // exact (it brakes at min_acceleration: a start at 0.052 against -1e-9 stops 1.4e15
+    // past its target), while step 2 answers a profile that reaches the target within
+    // the end-state and limit tolerances of that scale (positions at 1e12; the limit
+    // tolerance scaled by max(a_max, -a_min) = 1e12: an acceleration of -0.13 is
+    // within it; 3 findings). Either is the range's contract (a valid profile or a
+    // clear code), so there the step-2 profile is held to that contract instead.
+    if (r1 == Result::ErrorPositionUnreachable && r == Result::Finished && !in_supported_range(p, T)) {
+      const std::string e = profile_problem(prof, p, !velocity);
+      if (!e.empty()) finding("profile: " + e, at);
+      if (!close(prof.duration(), T)) finding("the profile lasts " + number(prof.duration()), at);
+      continue;
+    }
     if (r1 == Result::ErrorPositionUnreachable) {
       if (r != Result::ErrorDurationInfeasible && r != Result::ErrorPositionUnreachable) {
         finding(std::string("step 1 says unreachable, step 2 ") + to_string(r), at);
