@@ -96,6 +96,24 @@ double opening_after(const Prepared& pr, double from, double upper) noexcept {
   return hi;
 }
 
+// For a held start with no other extremal (the zero candidate alone), the first
+// duration after the hold's end `h` from which a motion comes back to the target,
+// or 0 when none does by kMaxDuration. The first probe is tail_blocked's (2h + 1);
+// when it is infeasible the probes grow fourfold, since the motion away and back
+// has no fixed scale (fuzzing: a = -0.766 held at p = 1e4 against a jerk of 1.48,
+// a_min = -1.32: nothing fits by 1.0 s, step 2 opens at 2.068 s, and the set said every
+// duration after the 1.3e-8-s hold was blocked). Out of line: only such starts
+// get here, and only an infeasible first probe costs more than before.
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+double held_opening(const Prepared& pr, double h) noexcept {
+  for (double upper = 2 * h + 1; upper <= tolerance::kMaxDuration; upper *= 4) {
+    if (feasible_after_brake(pr, upper)) return opening_after(pr, h, upper);
+  }
+  return 0;
+}
+
 // The durations at which the feasibility of a problem can change: its extremal
 // durations (the sorted candidates), and, for a start already at its target
 // within the tolerances (the zero candidate, duration 0) that moves, the end of
@@ -113,7 +131,7 @@ int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* 
       if (h > 0 && h < next) {
         at[n++] = h;
         if (list.n == 1) {
-          const double open = opening_after(pr, h, 2 * h + 1);  // (tail_blocked's probe)
+          const double open = held_opening(pr, h);
           if (open > h) at[n++] = open;
         } else {
           // The first exact motion, within rounding of the border too: step 2 may

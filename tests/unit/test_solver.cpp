@@ -632,6 +632,32 @@ TEST(SolverTest, AHeldStartOnTheBorderIsFeasibleAgainFromWhereStepTwoOpens) {
   }
 }
 
+// Fuzzing (fuzz_step2 crash-e75979a2…): a start at its target within the
+// tolerances (3.6e-12 apart at p = 1e4) holding a = -0.766, held for 1.3e-8 s, with
+// no other extremal. The come-back motion first fits at 2.068 s, but the
+// set probed only 1 s (2h + 1) and said every duration after the hold was blocked,
+// while step 2 answers 2.76 s. The opening is now searched fourfold up to
+// kMaxDuration.
+TEST(SolverTest, AHeldStartComesBackAfterTheFirstProbe) {
+  const AxisProblem p{{10000, 0, -0.7663517862210294},
+                      {9999.9999999999964, 0, -0.76635178622102873},
+                      {0.19813950977556688, -0.19813950977556688, 14.054459394760194, -1.3196840807743968,
+                       1.4820241074316591}};
+  DurationSet ds;
+  ASSERT_TRUE(DurationSetOf(p, ds));
+  ASSERT_EQ(ds.n_blocked, 1);
+  EXPECT_TRUE(std::isfinite(ds.blocked[0].hi));
+  for (double T : {1.0, 2.0, 2.7585809458892694, 3.0, 5.0, 100.0, 0.5 * (ds.blocked[0].lo + ds.blocked[0].hi),
+                   ds.blocked[0].hi * (1 + 1e-9)}) {
+    Profile prof;
+    const Result r = solve_for_duration(p, T, prof);
+    EXPECT_EQ(r == Result::Finished, ds.contains(T)) << T << ": " << to_string(r);
+    if (r == Result::Finished) {
+      EXPECT_TRUE(testing::ProfileIsValid(prof, p)) << T;
+    }
+  }
+}
+
 // Fuzzing (fuzz_sync crash-262b5b0d…, axis 3, beyond the supported range): the
 // brake from a = -29.7 ends at a = 0.0010000000000012221, 1.2e-15 above a_max =
 // 1e-3; the reduced-jerk shape at T = 57511.671 s then starts with a ramp of
