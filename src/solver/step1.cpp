@@ -122,12 +122,22 @@ double held_opening(const Prepared& pr, double h) noexcept {
 // holds for 0.097 s, and the first exact motion takes 0.147 s).
 int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* at) noexcept {
   int n = 0;
-  double first_exact = 0;
+  double first_exact = 0, hold_past = 0;
   for (int i = 0; i < list.n; ++i) {
     at[n++] = list.c[i].duration;
     if (i == 0 && list.c[0].duration == 0 && (pr.q.v0 != 0 || pr.q.a0 != 0)) {
       const double next = list.n > 1 ? list.c[1].duration : 1.0;
       const double h = hold_end(pr, next);
+      if (h == next && list.n > 1) {
+        // The hold outlasts the next extremal (the exact drift onto the target,
+        // D / v0), and its end inside the following gap is a breakpoint too
+        // (fuzzing: v0 = v_min = -1.27e-3 at p = 9813, D = -7.3e-12: the exact drift
+        // takes 5.7e-9 s, the hold lasts 0.077 s within the position tolerance 9.8e-5,
+        // and the set blocked everything from 5.7e-9 s to the next extremal, 6.75 s).
+        const double upper = list.n > 2 ? list.c[2].duration : 2 * next + 1;
+        const double e = hold_end(pr, upper);
+        if (e > next && e < upper) hold_past = e;
+      }
       if (h > 0 && h < next) {
         at[n++] = h;
         if (list.n == 1) {
@@ -147,6 +157,7 @@ int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* 
       }
     }
     if (i == 1 && first_exact > at[n - 1]) at[n - 1] = first_exact;
+    if (i == 1 && hold_past > 0) at[n++] = hold_past;
   }
   return n;
 }

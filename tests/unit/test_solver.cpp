@@ -590,6 +590,24 @@ TEST(SolverTest, MotionsBelowTheStrictBandAreNotAnsweredBeforeTheirOptimum) {
   }
 }
 
+// The duration set of p, which must have exactly one blocked stretch.
+::testing::AssertionResult OneBlockedStretch(const AxisProblem& p, DurationSet& ds) {
+  const ::testing::AssertionResult set = DurationSetOf(p, ds);
+  if (!set) return set;
+  if (ds.n_blocked != 1) return ::testing::AssertionFailure() << ds.n_blocked << " blocked stretches, not 1";
+  return ::testing::AssertionSuccess();
+}
+
+// Step 2 at T succeeds exactly when the duration set contains T, with a valid profile.
+void ExpectStepTwoAgreesWithTheSet(const AxisProblem& p, const DurationSet& ds, double T) {
+  Profile prof;
+  const Result r = solve_for_duration(p, T, prof);
+  EXPECT_EQ(r == Result::Finished, ds.contains(T)) << T << ": " << to_string(r);
+  if (r == Result::Finished) {
+    EXPECT_TRUE(testing::ProfileIsValid(prof, p)) << T;
+  }
+}
+
 // Fuzzing (fuzz_step2, 14 findings): starts already at their target within the
 // tolerances that lie on the border of the admissible set within rounding
 // (v0 - a0²/(2j) = v_min): after the short hold, every motion must run into v_min,
@@ -617,17 +635,11 @@ TEST(SolverTest, AHeldStartOnTheBorderIsFeasibleAgainFromWhereStepTwoOpens) {
   };
   for (const ProblemAt& c : cases) {
     DurationSet ds;
-    ASSERT_TRUE(DurationSetOf(c.p, ds));
-    ASSERT_EQ(ds.n_blocked, 1);
+    ASSERT_TRUE(OneBlockedStretch(c.p, ds));
     EXPECT_FALSE(ds.contains(c.T)) << c.T;
     const double edge = ds.blocked[0].hi;
     for (double T : {c.T, 0.5 * (ds.blocked[0].lo + edge), edge * (1 + 1e-9), edge * 1.01, edge + 1}) {
-      Profile prof;
-      const Result r = solve_for_duration(c.p, T, prof);
-      EXPECT_EQ(r == Result::Finished, ds.contains(T)) << T << ": " << to_string(r);
-      if (r == Result::Finished) {
-        EXPECT_TRUE(testing::ProfileIsValid(prof, c.p)) << T;
-      }
+      ExpectStepTwoAgreesWithTheSet(c.p, ds, T);
     }
   }
 }
@@ -644,16 +656,39 @@ TEST(SolverTest, AHeldStartComesBackAfterTheFirstProbe) {
                       {0.19813950977556688, -0.19813950977556688, 14.054459394760194, -1.3196840807743968,
                        1.4820241074316591}};
   DurationSet ds;
-  ASSERT_TRUE(DurationSetOf(p, ds));
-  ASSERT_EQ(ds.n_blocked, 1);
+  ASSERT_TRUE(OneBlockedStretch(p, ds));
   EXPECT_TRUE(std::isfinite(ds.blocked[0].hi));
   for (double T : {1.0, 2.0, 2.7585809458892694, 3.0, 5.0, 100.0, 0.5 * (ds.blocked[0].lo + ds.blocked[0].hi),
                    ds.blocked[0].hi * (1 + 1e-9)}) {
-    Profile prof;
-    const Result r = solve_for_duration(p, T, prof);
-    EXPECT_EQ(r == Result::Finished, ds.contains(T)) << T << ": " << to_string(r);
-    if (r == Result::Finished) {
-      EXPECT_TRUE(testing::ProfileIsValid(prof, p)) << T;
+    ExpectStepTwoAgreesWithTheSet(p, ds, T);
+  }
+}
+
+// Fuzzing (fuzz_step2 crash-aeeabab1…, crash-b5218dab…): a start at its target within
+// the tolerances cruising at v0 = v_min (-1.27e-3 at p = 9813, D = -7.3e-12). The
+// exact drift onto the target is an extremal of 5.7e-9 s; the hold lasts past it,
+// until its drift leaves the position tolerance (9.8e-5): 0.077 s. The set blocked
+// everything from 5.7e-9 s to the next extremal (6.75 s), while step 2 holds for
+// 1.1e-5 s. The hold's end is now a breakpoint after the drift's extremal.
+TEST(SolverTest, AHeldStartHoldsPastTheExactDriftOntoItsTarget) {
+  const ProblemAt cases[] = {
+      {{{9813.0927855735645, -0.001274883086052167, -0},
+        {9813.0927855735572, -0.001274883086052167, 1.0000000000000001e-15},
+        {0.0010331065458931404, -0.001274883086052167, 77126.799526261631, -77126.799526261631,
+         0.0010112356434359095}},
+       1.1176211963705322e-05},
+      {{{10000, -0.0010843182976098841, 0},
+        {9999.9999999999927, -0.0010843182976098844, -4.9406564584124654e-324},
+        {0.0010843182976098852, -0.0010843182976098844, 7.2207013869574039, -7.2207013869574057, 1}},
+       1.1176211963705322e-05},
+  };
+  for (const ProblemAt& c : cases) {
+    DurationSet ds;
+    ASSERT_TRUE(OneBlockedStretch(c.p, ds));
+    EXPECT_TRUE(ds.contains(c.T)) << c.T;
+    const double lo = ds.blocked[0].lo;
+    for (double T : {c.T, 0.5 * lo, lo * (1 - 1e-6), lo * (1 + 1e-6), 0.5 * (lo + ds.blocked[0].hi)}) {
+      ExpectStepTwoAgreesWithTheSet(c.p, ds, T);
     }
   }
 }
