@@ -62,7 +62,7 @@ struct Carried {
 };
 Carried carried_rounding(const Candidate& c, const Problem1& q) noexcept {
   double d = 0, vtravel = 0, drift = 0, v = q.v0, a = q.a0, T = 0;
-  double s0 = 0, s1 = 0, s2 = 0;
+  PersistingAccelerationChanges changes;
   for (int i = 0; i < c.n; ++i) {
     const double t = c.t[i], jk = c.jerk[i];
     const double v1 = v + t * (a + t * (0.5 * jk));
@@ -73,16 +73,13 @@ Carried carried_rounding(const Candidate& c, const Problem1& q) noexcept {
     const double a1 = a + t * jk;
     vtravel += 0.5 * (std::fabs(a) + std::fabs(a1)) * t;
     T += t;
-    const double da = std::fabs(jk) * t;
-    s0 += da;
-    s1 += da * T;
-    s2 += da * T * T;
+    changes.add(jk, t, T);
     v = v1;
     a = a1;
   }
   Carried r;
-  r.velocity = tolerance::kTravelRelative * (vtravel + std::fmax(0.0, T * s0 - s1));
-  r.position = tolerance::kTravelRelative * (d + drift + std::fmax(0.0, 0.5 * (T * T * s0 - 2 * T * s1 + s2)));
+  r.velocity = tolerance::kTravelRelative * (vtravel + changes.on_velocity(T));
+  r.position = tolerance::kTravelRelative * (d + drift + changes.on_position(T));
   return r;
 }
 }  // namespace

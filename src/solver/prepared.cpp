@@ -80,14 +80,13 @@ bool reaches_target(const Prepared& pr, const Profile& profile, double extra_tra
   // The rounding the stored states may carry, as is_valid allows a candidate's
   // (candidate.cpp, carried_rounding) and the tests' checker a profile's: a part
   // of the distance and of the velocity change travelled, and of each phase's
-  // acceleration change Δ_k for the time R_k left after it, R_k on the velocity and
-  // R_k²/2 on the position (with s0 = Σ Δ_k, s1 = Σ Δ_k τ_k, s2 = Σ Δ_k τ_k², τ_k
-  // the phase's end: Σ Δ_k R_k = T s0 - s1, Σ Δ_k R_k² = T² s0 - 2 T s1 + s2). A
+  // acceleration change for the time left after it (PersistingAccelerationChanges). A
   // blend of 1770 s whose first ramps cross a = 80 and then hold a_min = -0.0083
   // for 1768 s carries 1e-14 of 80 for that hold, 1.3e-6 in the position; checked
   // against the distance alone it was refused and step 2 answered error_no_solution
   // for durations the set contains (fuzzing).
-  double path = extra_travel, velocity_change = 0, drift = 0, s0 = 0, s1 = 0, s2 = 0;
+  double path = extra_travel, velocity_change = 0, drift = 0;
+  PersistingAccelerationChanges changes;
   for (int k = 0; k < profile.phase_count(); ++k) {
     const State& s = profile.phase_start_state(k);
     const State& e = profile.phase_start_state(k + 1);
@@ -95,14 +94,11 @@ bool reaches_target(const Prepared& pr, const Profile& profile, double extra_tra
     path += std::fmax(std::fabs(e.position - s.position), 0.5 * (std::fabs(s.velocity) + std::fabs(e.velocity)) * d);
     drift += velocity_change * d;
     velocity_change += std::fabs(e.velocity - s.velocity);
-    const double da = std::fabs(profile.phase(k).jerk) * d, tau = profile.phase_start_time(k + 1);
-    s0 += da;
-    s1 += da * tau;
-    s2 += da * tau * tau;
+    changes.add(profile.phase(k).jerk, d, profile.phase_start_time(k + 1));
   }
   const double T = profile.duration();
-  const double carried_v = std::fmax(0.0, T * s0 - s1);
-  const double carried_p = drift + std::fmax(0.0, 0.5 * (T * T * s0 - 2 * T * s1 + s2));
+  const double carried_v = changes.on_velocity(T);
+  const double carried_p = drift + changes.on_position(T);
   const State& e = profile.end_state();
   const double pf = pr.start.position + pr.brake.p + pr.q.D;
   return (!check_position ||

@@ -138,6 +138,27 @@ inline constexpr double kNegativeDurationTolerance = 1e-12;
   return !(min_t >= -kNegativeDurationTolerance * (scale_t > 1 ? scale_t : 1));  // also NaN
 }
 
+/// The rounding that each phase's acceleration change Δ_k = |j_k| t_k carries for
+/// the time R_k = T - τ_k left after it (τ_k the phase's end): kTravelRelative times
+/// Σ Δ_k R_k on the velocity and Σ Δ_k R_k²/2 on the position, summed as
+/// s0 = Σ Δ_k, s1 = Σ Δ_k τ_k, s2 = Σ Δ_k τ_k² (Σ Δ_k R_k = T s0 - s1,
+/// Σ Δ_k R_k² = T² s0 - 2 T s1 + s2). is_valid allows it a candidate
+/// (carried_rounding), step 2 a profile (reaches_target), the tests' checker both.
+struct PersistingAccelerationChanges {
+  double s0 = 0, s1 = 0, s2 = 0;
+  /// A phase of duration t at jerk j ending at τ.
+  void add(double j, double t, double tau) noexcept {
+    const double da = std::fabs(j) * t;
+    s0 += da;
+    s1 += da * tau;
+    s2 += da * tau * tau;
+  }
+  [[nodiscard]] double on_velocity(double T) const noexcept { return std::fmax(0.0, T * s0 - s1); }
+  [[nodiscard]] double on_position(double T) const noexcept {
+    return std::fmax(0.0, 0.5 * (T * T * s0 - 2 * T * s1 + s2));
+  }
+};
+
 /// Integrate the candidate from (0, v0, a0); clamp durations in [-eps, 0) to 0.
 /// Returns false when a duration is genuinely negative or a limit is violated
 /// (velocity extrema inside phases included, ALGORITHM.md §1). Fills end state and duration.
