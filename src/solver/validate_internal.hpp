@@ -39,18 +39,26 @@ inline bool limits_plainly_valid(const AxisLimits& l) noexcept {
          l.min_acceleration <= -kMinLimit && l.max_jerk >= kMinLimit;
 }
 
-/// Target velocity and acceleration inside the limits and reachable. Inline: the
-/// one-axis lanes ask only whether it is ok(), and inlined that is a few compares.
-inline Validation check_target_kinematics(double vf, double af, const AxisLimits& l, int axis) noexcept {
-  // The excess the solver itself accepts (kLimitSolver), not the tests' kLimit: a
-  // target it would have to exceed a limit by more to reach is refused here rather
-  // than answered with a failure (the long sweeps: a forward-only axis arriving at
-  // v = 0 with a = 1.6e-6, which needs a 1.1e-12 dip below v_min = 0).
+/// The excess over the velocity and acceleration limits a target may need: the
+/// excess the solver itself accepts (kLimitSolver), not the tests' kLimit, so that
+/// a target it would have to exceed a limit by more to reach is refused rather than
+/// answered with a failure (the long sweeps: a forward-only axis arriving at v = 0
+/// with a = 1.6e-6, which needs a 1.1e-12 dip below v_min = 0).
+struct TargetExcess {
+  double v, a;
+};
+inline TargetExcess target_excess(const AxisLimits& l) noexcept {
   // (Not std::fmax, a library call: every caller has validated the limits finite.)
   const double vs = l.max_velocity > -l.min_velocity ? l.max_velocity : -l.min_velocity;
   const double as = l.max_acceleration > -l.min_acceleration ? l.max_acceleration : -l.min_acceleration;
-  const double tv = tolerance::scaled(tolerance::kLimitSolver, vs);
-  const double ta = tolerance::scaled(tolerance::kLimitSolver, as);
+  return TargetExcess{tolerance::scaled(tolerance::kLimitSolver, vs), tolerance::scaled(tolerance::kLimitSolver, as)};
+}
+
+/// Target velocity and acceleration inside the limits and reachable. Inline: the
+/// one-axis lanes ask only whether it is ok(), and inlined that is a few compares.
+inline Validation check_target_kinematics(double vf, double af, const AxisLimits& l, int axis) noexcept {
+  const TargetExcess excess = target_excess(l);
+  const double tv = excess.v, ta = excess.a;
   if (vf > l.max_velocity + tv) return Validation{Result::ErrorTargetOutsideLimits, Field::TargetVelocity, axis, vf, l.max_velocity};
   if (vf < l.min_velocity - tv) return Validation{Result::ErrorTargetOutsideLimits, Field::TargetVelocity, axis, vf, l.min_velocity};
   if (af > l.max_acceleration + ta) {
@@ -87,10 +95,8 @@ inline Validation check_target_kinematics(double vf, double af, const AxisLimits
 /// as the approach, the other as the return to a = 0), and for af = 0 these are the
 /// velocity bounds themselves, which they imply for every af (ramp >= 0).
 inline bool target_kinematics_ok(double vf, double af, const AxisLimits& l) noexcept {
-  const double vs = l.max_velocity > -l.min_velocity ? l.max_velocity : -l.min_velocity;
-  const double as = l.max_acceleration > -l.min_acceleration ? l.max_acceleration : -l.min_acceleration;
-  const double tv = tolerance::scaled(tolerance::kLimitSolver, vs);
-  const double ta = tolerance::scaled(tolerance::kLimitSolver, as);
+  const TargetExcess excess = target_excess(l);
+  const double tv = excess.v, ta = excess.a;
   const double ramp = af * af / (2 * l.max_jerk);
   return (af <= l.max_acceleration + ta) & (af >= l.min_acceleration - ta) & (vf + ramp <= l.max_velocity + tv) &
          (vf - ramp >= l.min_velocity - tv);
