@@ -127,6 +127,7 @@ int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* 
     at[n++] = list.c[i].duration;
     if (i == 0 && list.c[0].duration == 0 && (pr.q.v0 != 0 || pr.q.a0 != 0)) {
       const double next = list.n > 1 ? list.c[1].duration : 1.0;
+      const double after_next = list.n > 2 ? list.c[2].duration : 2 * next + 1;  // the gap's other end
       const double h = hold_end(pr, next);
       if (h == next && list.n > 1) {
         // The hold outlasts the next extremal (the exact drift onto the target,
@@ -134,9 +135,8 @@ int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* 
         // (fuzzing: v0 = v_min = -1.27e-3 at p = 9813, D = -7.3e-12: the exact drift
         // takes 5.7e-9 s, the hold lasts 0.077 s within the position tolerance 9.8e-5,
         // and the set blocked everything from 5.7e-9 s to the next extremal, 6.75 s).
-        const double upper = list.n > 2 ? list.c[2].duration : 2 * next + 1;
-        const double e = hold_end(pr, upper);
-        if (e > next && e < upper) hold_past = e;
+        const double e = hold_end(pr, after_next);
+        if (e > next && e < after_next) hold_past = e;
       }
       if (h > 0 && h < next) {
         at[n++] = h;
@@ -150,7 +150,7 @@ int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* 
           // isolated point (dropped, as fill_duration_set drops such points).
           const double past = next + 2e-9 * (next > 1 ? next : 1);
           if (!feasible_after_brake(pr, past)) {
-            const double open = opening_after(pr, past, list.n > 2 ? list.c[2].duration : 2 * next + 1);
+            const double open = opening_after(pr, past, after_next);
             if (open > past) first_exact = open;
           }
         }
