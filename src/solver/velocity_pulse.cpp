@@ -35,8 +35,8 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   // The down-pulse is the up-pulse of the mirrored problem (ALGORITHM.md §2): in
   // the direction s of the pulse, accelerations s·a, the velocity change s·Δv, the
   // limit A. Negation is exact, so this is bit for bit the two pulses written out
-  // apart, without the branch between them, which went either way from one
-  // problem to the next.
+  // apart, in one copy of the code. (gcc still branches on the direction; selecting
+  // s and A by indexing instead, without the branch, measured 4 % slower.)
   const double dvj = dv * j;
   const bool up = dvj >= ramp_j;
   const double s = up ? 1.0 : -1.0;

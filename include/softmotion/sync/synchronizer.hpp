@@ -246,11 +246,9 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
     return v.code;
   }
   const int n = in.axes();
-  // A refusal no step explains: beyond the supported range (some axis's problem,
-  // or a motion of T) double precision's limit, ErrorOutOfRange; inside it a bug.
-  // Beyond the supported range a refusal is ErrorOutOfRange, named after what lies
-  // beyond it: the duration itself, or the first axis whose motion does, with its
-  // target position (the duration used to be printed as that axis's target_position).
+  // A refusal no step explains: beyond the supported range double precision's
+  // limit, ErrorOutOfRange named after what lies beyond it (the duration T itself,
+  // or the first axis whose motion does, with its target position); inside it a bug.
   auto no_solution = [&](Field f, int axis, double T) noexcept {
     if (T > 1e4) return fail(Result::ErrorOutOfRange, Field::Duration, -1, T);  // the supported durations
     for (int i = 0; i < n; ++i) {
