@@ -106,9 +106,18 @@ void expect_same_as_reference(const double* c, double lo, double hi, long& check
   ASSERT_LE(k, N);
   ASSERT_EQ(k, kr) << "lo " << lo << " hi " << hi << " c " << c[0] << " " << c[1] << " " << c[2] << " " << c[3];
   for (int i = 0; i < k; ++i) {
-    // Simple roots agree to rounding; a double root is reported at the same
-    // critical point by both (the shortcuts leave such cases to the reference).
-    EXPECT_NEAR(r[i], ref[i], 1e-9 * (1 + X)) << i << " of " << k << ", lo " << lo << " hi " << hi;
+    // Simple roots agree to their conditioning: both refinements stop where f is
+    // rounding noise, a few ulps of magnitude(x), so each lies within
+    // noise / |f'| of the root. 1e-13 magnitude / |f'| is the zero test's scale;
+    // it matters for clusters such as four roots 0.01 apart, which the
+    // coefficients fix only to ~2e-8. A double root is reported at the same
+    // critical point by both (the shortcuts leave such cases to the reference);
+    // the cap keeps the bound finite there.
+    double f, df;
+    roots_impl::eval2<N>(c, ref[i], f, df);
+    const double conditioning = 1e-13 * roots_impl::magnitude<N>(c, std::fabs(ref[i])) / std::fabs(df);
+    const double tolerance = std::fmax(1e-9 * (1 + X), std::fmin(conditioning, 1e-6 * (1 + X)));
+    EXPECT_NEAR(r[i], ref[i], tolerance) << i << " of " << k << ", lo " << lo << " hi " << hi;
     EXPECT_GE(r[i], lo);
     EXPECT_LE(r[i], hi);
     if (i > 0) {

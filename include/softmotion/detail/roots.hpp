@@ -259,6 +259,36 @@ int isolate_by_critical_points(const double* c, double lo, double hi, double X, 
   return roots_on_monotone_pieces<N>(c, pts, np, X, r);
 }
 
+// The roots on a piece [a, b] where g = s f is convex, positive at both ends and
+// has its minimum inside (slopes da < 0 < db), when the end tangents do not
+// settle it. g' is increasing on [a, b] and changes sign there, so the critical
+// point is the one root of f' in the piece; Newton starts from the root of the
+// secant of g'. Beyond the margin on either side, g at the minimum settles the
+// piece as the reference would (its critical point differs from this one by
+// rounding, where g is flat); within it only the reference's zero test can, and
+// this returns -1. Out of line: one quartic isolation in 500 of the general
+// bench file gets here, and inlined it measured 1-2 % slower on that file's mean.
+template <int N>
+__attribute__((noinline)) int roots_around_minimum(const double* c, double a, double b, double s, double fa,
+                                                   double fb, double dfa, double dfb, double margin,
+                                                   double* r) noexcept {
+  const double d[4] = {N * c[0], (N - 1) * c[1], (N - 2) * c[2], N == 4 ? c[3] : 0.0};  // f', degree N - 1
+  const double da = s * dfa, db = s * dfb;
+  const double xm = refine<N - 1>(d, a, b, dfa, a + (b - a) * (da / (da - db)));
+  const double fm = eval<N>(c, xm);
+  const double gm = s * fm;
+  if (gm > margin) return 0;
+  if (!(gm < -margin)) return -1;
+  // Two roots, one on each side of the minimum; Newton from the end where g > 0
+  // stays on that side of the root (g lies above its tangents).
+  double xl = a - fa / dfa, xr = b - fb / dfb;
+  if (!(xl > a && xl < xm)) xl = 0.5 * (a + xm);
+  if (!(xr > xm && xr < b)) xr = 0.5 * (xm + b);
+  r[0] = refine<N>(c, a, xm, fa, xl);
+  r[1] = refine<N>(c, xm, b, fm, xr);
+  return 2;
+}
+
 // Degrees 3 and 4 have closed-form inflection points. On a piece where g = ±f
 // is convex, f has at most one critical point and two roots, and the values and
 // slopes at the piece ends usually settle the roots without locating that
@@ -316,7 +346,9 @@ int isolate_by_convexity(const double* c, double lo, double hi, double M, double
     if (da >= 0 || db <= 0) continue;
     const double lower = (ga * db - da * gb + da * db * (b - a)) / (db - da);
     if (lower > margin) continue;
-    return -1;  // the minimum may be a root or a tangency: locate it
+    const int found = roots_around_minimum<N>(c, a, b, s, f[i], f[i + 1], df[i], df[i + 1], margin, r + k);
+    if (found < 0) return -1;
+    k += found;
   }
   return k;
 }
