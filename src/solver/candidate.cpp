@@ -32,11 +32,15 @@ bool check_limits_and_integrate(Candidate& c, const Problem1& q, const Tolerance
     // minimum v - a²/(2|j|) for a < 0, tested multiplied by |j| against the room
     // left to the limit it approaches. Without branches and divisions: whether a
     // phase crosses a = 0 varies from candidate to candidate, and as a branch this
-    // was the enumeration's most mispredicted one.
+    // was the enumeration's most mispredicted one. So the crossing is a single
+    // product's sign and both rooms are tested, joined by & and | (as && and ?:
+    // gcc still branched on the signs of a and a_end: 3.7 mispredictions a solve
+    // under callgrind's branch simulation, 2.9 fewer after). An underflowing
+    // product only misses excursions a²/(2|j|) that underflow as well.
     const double a_end = accumulate_acceleration(a, t, jk);
-    const bool crosses = (a > 0 && a_end < 0) | (a < 0 && a_end > 0);
-    const double room = a > 0 ? vhi - v : v - vlo;
-    if (crosses & (room * std::fabs(jk) < 0.5 * a * a)) return false;
+    const double apex_times_j = 0.5 * a * a, aj = std::fabs(jk);
+    const bool past_limit = ((a > 0) & ((vhi - v) * aj < apex_times_j)) | ((a < 0) & ((v - vlo) * aj < apex_times_j));
+    if ((a * a_end < 0) & past_limit) return false;
     p += t * (v + t * (0.5 * a + t * (jk / 6.0)));
     v += t * (a + t * (0.5 * jk));
     a = a_end;
