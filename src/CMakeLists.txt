@@ -38,6 +38,11 @@ target_include_directories(softmotion
     ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(softmotion PUBLIC Eigen3::Eigen)
 softmotion_apply_internal_options(softmotion)
+# The solver never reads errno: without this, every std::sqrt is a sqrtsd
+# followed by a test and a branch to libm's sqrt for negative arguments.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(softmotion PRIVATE -fno-math-errno)
+endif()
 set_target_properties(softmotion PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
