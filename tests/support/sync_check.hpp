@@ -241,7 +241,10 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       // optimum calculate() reports must be one of the two.
       if (!beyond_at(i, std::fmax(got.t_min, ref.t_min)) ||
           !same_optimum(got.t_min, optimum_without_set(in, i, norm_per_axis))) {
-        return fail("axis " + std::to_string(i) + ": independent_min_duration differs from the one-axis solver's");
+        char text[200];
+        std::snprintf(text, sizeof text, ": independent_min_duration %.17g differs from the one-axis solver's %.17g (%.17g without the set)",
+                      got.t_min, ref.t_min, optimum_without_set(in, i, norm_per_axis));
+        return fail("axis " + std::to_string(i) + text);
       }
       adopt_optimum = true;
     }
@@ -251,7 +254,19 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       for (int b = 0; same && b < got.n_blocked; ++b) {
         same = got.blocked[b].lo == ref.blocked[b].lo && got.blocked[b].hi == ref.blocked[b].hi;
       }
-      if (!same) return fail("axis " + std::to_string(i) + ": reported duration set differs from the one-axis solver's");
+      if (!same) {
+        std::string text = "axis " + std::to_string(i) + ": reported duration set differs from the one-axis solver's:";
+        auto list = [&](const DurationSet& s) {
+          char item[100];
+          std::string out;
+          for (int b = 0; b < s.n_blocked; ++b) {
+            std::snprintf(item, sizeof item, " (%.17g, %.17g)", s.blocked[b].lo, s.blocked[b].hi);
+            out += item;
+          }
+          return out;
+        };
+        return fail(text + " reported" + list(got) + ", one-axis" + list(ref));
+      }
     }
     // The scans below then start this axis at the optimum the calculation reported:
     // the set's own t_min can be an isolated point step 2 refuses (a start at
