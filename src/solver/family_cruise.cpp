@@ -84,7 +84,20 @@ void position_candidates(const Problem1& q, const Tolerances& tol, CandidateList
 Types optimal_type(const Problem1& q, const Tolerances& tol) noexcept {
   Pulse p;
   velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, p);
-  const double band = 1e-3 * tol.p;
+  // Within rounding of d_c both types are searched. So they are too where a ramp
+  // of the pulse is so short that its velocity change j t² lies within the
+  // velocity tolerance: without it (the last ramp shortened by t to keep a_f) a
+  // profile ends within tol.v of v_f, up to 2t shorter, and up to 2 vs t nearer or
+  // farther, so a valid candidate of the other type can reach D from beyond d_c
+  // and be the shorter (fuzz_sync: from v0 = v_max 2.4e-15 above the speed of the
+  // one-ramp stop to (v_f, a_f), a first ramp of 8.2e-8 s; D 1.4e-7 short of d_c is
+  // reached in 0.3221 s by a UDU candidate ending 1e-15 off v_f, where the type 2
+  // optimum takes 21.08 s and the duration set's search over both types found the
+  // former).
+  const double vs = q.v_max > -q.v_min ? q.v_max : -q.v_min;
+  double band = 1e-3 * tol.p;
+  if (q.j * p.t[0] * p.t[0] <= tol.v) band += 2 * vs * p.t[0];
+  if (q.j * p.t[2] * p.t[2] <= tol.v) band += 2 * vs * p.t[2];
   if (q.D > p.displacement + band) return Types::Type1;
   if (q.D < p.displacement - band) return Types::Type2;
   return Types::Both;

@@ -376,6 +376,31 @@ TEST(SolverTest, EnumerationFindsARootFarFromItsSearchIntervalsMidpoint) {
                                                      1.5848931924611134}));
 }
 
+TEST(SolverTest, TheTypeSearchKeepsBothTypesWhenAPulseRampIsWithinTheVelocityTolerance) {
+  // Fuzzing (fuzz_sync crash-16e35e0a…, axis 5, and crash-0435f32c…, axis 0): from
+  // v0 = v_max (a0 = 0) to a target a few ulps from the one-ramp stop to (v_f, a_f):
+  // the pulse's first ramp lasts 8.2e-8 s (3.0e-10 s), its velocity change 2.4e-15
+  // (3.3e-17). D lies 1.4e-7 (1.35e-10) short of the critical length, so only type
+  // 2 was searched without a duration set (its optimum 21.08 s, 10.18 s), where a
+  // UDU candidate ending 1e-15 off v_f takes 0.3221 s (1.9158e-4 s).
+  const AxisProblem a = problem({5.0000000000000009, 4.8669002581189007, 0},
+                                {6.5656772398673908, 4.8481578409411972, -0.11637190363122485},
+                                {4.8669002581189025, -4.8669002581189025, 4.8669002581189025, -4.8669002581189025,
+                                 0.36127730554583332});
+  expect_same_optimum_with_the_duration_set(a);
+  const AxisProblem b = problem({0, 0.35094491219762697, -0.0},
+                                {6.7234106291583608e-05, 0.35093824684851094, -0.069582488453364219},
+                                {0.35094491219762697, -0.35094491219762697, 363.2009828032779, -0.069582488453364219,
+                                 363.2009828032779});
+  expect_same_optimum_with_the_duration_set(b);
+  for (const AxisProblem& p : {a, b}) {
+    Profile prof;
+    ASSERT_EQ(solve_min_time(p, prof), Result::Finished);
+    EXPECT_LT(prof.duration(), 0.33);
+    EXPECT_TRUE(ProfileIsValid(prof, p));
+  }
+}
+
 TEST(SolverTest, EnumerationRampsIntoAHoldCrossingZeroInTwoPhases) {
   // Forward-only axes, a_max = 1.5e5 against a_min = -0.15 at a jerk of 1e9: the
   // acc1 ramp from a peak of 3.1e4 down to a_min, stored as one phase, ended 7e-12
