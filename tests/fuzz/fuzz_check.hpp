@@ -201,7 +201,9 @@ inline bool velocity_out_of_range_allowed(const AxisProblem& p) noexcept {
 /// travelled. Unlike the reference checker it does not re-integrate in long double:
 /// out there the exact-arithmetic reading of the phases drifts from the double
 /// states by ε·|Δa|·T², which for a 1e10-s motion is no longer small.
-inline std::string own_arithmetic_problem(const Profile& prof, const AxisProblem& p, bool check_position) {
+/// own_arithmetic_problem with the end position's tolerance scaled by `pscale`.
+inline std::string own_arithmetic_problem_at(const Profile& prof, const AxisProblem& p, bool check_position,
+                                             double pscale) {
   const AxisLimits& l = p.limits;
   const double vs = std::fmax(l.max_velocity, -l.min_velocity), as = std::fmax(l.max_acceleration, -l.min_acceleration);
   const double tv = tolerance::scaled(tolerance::kLimit, vs), ta = tolerance::scaled(tolerance::kLimit, as);
@@ -245,7 +247,6 @@ inline std::string own_arithmetic_problem(const Profile& prof, const AxisProblem
     }
   }
   const State& e = prof.end_state();
-  const double pscale = std::fmax(std::fabs(p.current.position), std::fabs(p.target.position));
   // The travel terms with a factor 4: the solver bounds the travel of the brake and of
   // the candidate after it separately (a brake that overshoots 5e6 and comes back).
   const double tp = tolerance::scaled(tolerance::kPosition, pscale) + 4 * tolerance::kTravelRelative * path;
@@ -261,6 +262,11 @@ inline std::string own_arithmetic_problem(const Profile& prof, const AxisProblem
     return "end acceleration " + number(e.acceleration) + ", target " + number(p.target.acceleration);
   }
   return {};
+}
+
+inline std::string own_arithmetic_problem(const Profile& prof, const AxisProblem& p, bool check_position) {
+  return own_arithmetic_problem_at(prof, p, check_position,
+                                   std::fmax(std::fabs(p.current.position), std::fabs(p.target.position)));
 }
 
 /// The profile is valid for the problem: within the supported range by the reference

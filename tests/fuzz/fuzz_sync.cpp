@@ -347,8 +347,41 @@ void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& 
   // the position (a brake from a = -4.4e6 at a jerk of 9.4e7, then 5.5e5 s: the
   // phases read in long double end at a = -5.2e-10 against the 1e-10 allowed).
   const bool beyond = phase_beyond_range(in, lp, T);
-  const ::testing::AssertionResult valid = testing::all_axes_valid(in, t, 16, beyond ? &own_arithmetic_problem : nullptr);
-  if (!valid) finding(std::string("phase: ") + valid.message(), what);
+  // Each axis follows the line's stored states times u_i (detail::write_line_axis),
+  // and so carries two things the checks of a lone axis do not allow for:
+  //  * its start values are u_i times the line's only within the collinearity
+  //    test, and its states depart from the integration of its own start by that
+  //    off-line part, carried: an axis with u_i = 1.2e-14 whose own a0 = 0 is
+  //    2.8e-15 off u_i times the line's a0 = -0.24 drifts 0.5 * 2.8e-15 * 5301.7² =
+  //    4e-8 from the exact integration of its start. The reference integrates the
+  //    motion from the line's start instead (testing::CheckOptions: u_i times the
+  //    line's start values, the products the axis's states are made of), and holds
+  //    its end to the axis's tolerance as before;
+  //  * its end lies within u_i times the line's end tolerance, 1e-8 max(1, |D|) for
+  //    a line from 0 to D, which is 1e-8 max(|u_i|, |pf_i - p0_i|): more than the
+  //    axis's own 1e-8 max(1, |p0_i|, |pf_i|) when its positions straddle zero (up
+  //    to twice it: beyond the range a line of D = 27.74 ends 2.48e-7 off, within
+  //    its 2.77e-7, and axis 2 from 2 to -14.437 at u_2 = -0.5925 1.47e-7 off, where
+  //    its own scale gives 1.44e-7). So the displacement joins the scale there; the
+  //    product u_i s and the sum p0_i + u_i s round by an ulp each, far below it.
+  for (int i = 0; i < in.axes(); ++i) {
+    const AxisProblem ap = detail::axis_problem(in, i);
+    const double displacement = std::fabs(ap.target.position - ap.current.position);
+    std::string e;
+    if (beyond) {
+      e = own_arithmetic_problem_at(
+          t.profile(i), ap, true,
+          std::fmax(std::fmax(std::fabs(ap.current.position), std::fabs(ap.target.position)), displacement));
+    } else {
+      testing::CheckOptions opt{16, true, true};
+      opt.end_position_scale = displacement;
+      opt.start_velocity_shift = lp.u[i] * lp.line.current.velocity - ap.current.velocity;
+      opt.start_acceleration_shift = lp.u[i] * lp.line.current.acceleration - ap.current.acceleration;
+      const ::testing::AssertionResult ok = testing::ProfileIsValid(t.profile(i), ap, opt);
+      if (!ok) e = ok.message();
+    }
+    if (!e.empty()) finding("phase: axis " + std::to_string(i) + ": " + e, what);
+  }
   for (int i = 0; i < in.axes(); ++i) {
     if (!close(t.profile(i).duration(), T)) finding("phase: axis " + std::to_string(i) + " does not last T", what);
   }

@@ -59,7 +59,9 @@ State integrate_independently(const Profile& profile) {
       s0.acceleration != problem.current.acceleration) {
     return fail("profile does not start at the current state");
   }
-  LState s{s0.position, s0.velocity, s0.acceleration};
+  // A phase-synchronised axis is integrated from its line's start (CheckOptions).
+  LState s{s0.position, static_cast<long double>(s0.velocity) + options.start_velocity_shift,
+           static_cast<long double>(s0.acceleration) + options.start_acceleration_shift};
   double t0 = 0;
   double path = 0;             // approximate distance travelled so far
   double velocity_travel = 0;  // approximate total velocity change so far
@@ -126,10 +128,18 @@ State integrate_independently(const Profile& profile) {
     const double accel_p = std::fmax(0.0, 0.5 * (tm * tm * accel_s0 - 2 * tm * accel_s1 + accel_s2));
     const double drift =
         tolerance::kTravelRelative * (velocity_drift + velocity_travel * static_cast<double>(mid) + accel_p);
-    if (std::fabs(smp.position - static_cast<double>(mq.p)) > 1e-9 * pscale + drift ||
+    // (In the first phase at_time integrates the axis's own start, not the shifted one.)
+    const double shift_p = i == 0 ? std::fabs(options.start_velocity_shift) * t_query +
+                                        0.5 * std::fabs(options.start_acceleration_shift) * t_query * t_query
+                                  : 0.0;
+    const double shift_v = i == 0 ? std::fabs(options.start_acceleration_shift) * t_query : 0.0;
+    if (std::fabs(smp.position - static_cast<double>(mq.p)) > 1e-9 * pscale + drift + shift_p ||
         std::fabs(smp.velocity - static_cast<double>(mq.v)) >
-            1e-9 * (vs + std::fabs(static_cast<double>(mq.v))) + tolerance::kTravelRelative * accel_v) {
-      return fail("Profile::at_time disagrees with the integration in phase " + std::to_string(i));
+            1e-9 * (vs + std::fabs(static_cast<double>(mq.v))) + tolerance::kTravelRelative * accel_v + shift_v) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf, " (at t = %.17g: p %.17g, v %.17g; integrated p %.17g, v %.17g)", t_query,
+                    smp.position, smp.velocity, static_cast<double>(mq.p), static_cast<double>(mq.v));
+      return fail("Profile::at_time disagrees with the integration in phase " + std::to_string(i) + buf);
     }
     const LState e = step(s, ph.duration, ph.jerk);
     path += static_cast<double>((fabsl(m.v) + fabsl(e.v)) * mid);
@@ -153,7 +163,8 @@ State integrate_independently(const Profile& profile) {
     const double T = t0;
     const double accel_v = std::fmax(0.0, T * accel_s0 - accel_s1);
     const double accel_p = std::fmax(0.0, 0.5 * (T * T * accel_s0 - 2 * T * accel_s1 + accel_s2));
-    const double pscale = std::fmax(std::fabs(problem.current.position), std::fabs(problem.target.position));
+    const double pscale = std::fmax(std::fmax(std::fabs(problem.current.position), std::fabs(problem.target.position)),
+                                    options.end_position_scale);
     const double tp = tolerance::scaled(tolerance::kPosition, pscale) +
                       tolerance::kTravelRelative * (path + velocity_drift + accel_p);
     const double tvv =
