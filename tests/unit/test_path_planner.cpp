@@ -292,6 +292,98 @@ TEST(PathPlannerTest, ANormLimitedTransitionKeepsTheSpeedNormBetweenSamples) {
   }
 }
 
+// The bodies of a path (detail::line_part) write each axis as its own integration
+// of u_i times the line's jerks, from the state where the body starts: a stop (at
+// rest, exactly at the point) or a transition's target (its cruise velocity u_i
+// V, a = 0). Phase synchronisation drifted off its line that way (a start 2e-14
+// off u_i times the line's, carried by a 7315-s cruise to 7.4e-6 off the target;
+// now detail::write_line_axis). Here long cruises (several thousand seconds at
+// v_max ~ 1e-3, oblique directions, unequal per-axis limits) through two via
+// points and through a stop must end each body on its line and where the line
+// puts it, and the path at its end point, within the end-state tolerances. They
+// do, to 3e-15: unlike a phase-synchronised axis's input, a body's start is u_i
+// times the line's exactly (zeros, or the products u_i V), and the line's ramps
+// come in equal pairs, which end the axis's acceleration at exactly 0 too.
+TEST(PathPlannerTest, LongStraightPartsEndOnTheirLinesAtTheViaPointsAndTheEnd) {
+  for (const bool stop : {false, true}) {
+    PathInput<3> in;
+    const Vector<3> P0(1e-15, 1.0000000000000011, 2);
+    const Vector<3> P1 = P0 + Vector<3>(-3.5767499099377876, 3.72335235, 1.2345678901234567);
+    const Vector<3> P2 = P1 + Vector<3>(2.2000000000000002, -1.7, 4.0999999999999996);
+    const Vector<3> P3 = P2 + Vector<3>(-5.2999999999999998, -2.8999999999999999, 0.40000000000000002);
+    in.positions = {P0, P1, P2, P3};
+    in.max_velocity = Vector<3>(1e-3, 1.3e-3, 0.9e-3);
+    in.max_acceleration = Vector<3>(20.057532977076981, 6.9276680861291364, 13.1);
+    in.max_jerk = Vector<3>(692.76680861291356, 300.5, 900.25);
+    if (stop) in.stop_at = {2};
+    PathTrajectory<3> path;
+    ASSERT_EQ(plan_path(in, path), Result::Finished);
+    ASSERT_GT(path.duration(), 1e4);
+    auto tol = [](const Vector<3>& x) {
+      Vector<3> t;
+      for (int i = 0; i < 3; ++i) t[i] = tolerance::scaled(tolerance::kPosition, std::fabs(x[i]));
+      return t;
+    };
+    // Which segment a body runs along: the one whose line its start lies on.
+    auto off_line = [](const Vector<3>& x, const Vector<3>& A, const Vector<3>& B) {
+      const Vector<3> u = (B - A).normalized();
+      const Vector<3> d = x - A;
+      return (d - d.dot(u) * u).norm();
+    };
+    int bodies = 0;
+    for (int k = 0; k < path.section_count(); ++k) {
+      const Trajectory<3>& s = path.section(k);
+      if (s.synchronization() != Synchronization::Phase) continue;  // a transition
+      ++bodies;
+      Vector<3> x0, x1, v1;
+      for (int i = 0; i < 3; ++i) {
+        x0[i] = s.profile(i).start_state().position;
+        x1[i] = s.profile(i).end_state().position;
+        v1[i] = s.profile(i).end_state().velocity;
+      }
+      int seg = -1;
+      for (int q = 0; q < 3; ++q) {
+        if (off_line(x0, in.positions[q], in.positions[q + 1]) <= 1e-12 * (1 + x0.norm()) &&
+            (x0 - in.positions[q]).norm() < (in.positions[q + 1] - in.positions[q]).norm()) {
+          seg = q;
+        }
+      }
+      ASSERT_GE(seg, 0) << "body " << k;
+      const Vector<3>& A = in.positions[seg];
+      const Vector<3>& B = in.positions[seg + 1];
+      const Vector<3> u = (B - A).normalized();
+      // On the line at its end, moving along it.
+      EXPECT_LE(off_line(x1, A, B), 1e-10 * (1 + x1.norm())) << "body " << k;
+      EXPECT_LE((v1 - v1.dot(u) * u).norm(), 1e-12 * (1e-3 + v1.norm())) << "body " << k;
+      // Where the line puts it: a body that starts at a stop ends at the next
+      // point or, before a transition, as far before it as a body after a
+      // transition starts past its point (the line's accelerating and decelerating
+      // parts cover the same distance: symmetric limits).
+      const bool ends_at_rest = v1.norm() < 1e-15;
+      if (ends_at_rest) {
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(x1[i], B[i], tol(B)[i]) << "body " << k << " axis " << i;
+      } else if ((x0 - A).norm() > 0) {  // a body from a transition: its start lies d past A
+        const double d = (x0 - A).norm();
+        const Vector<3> expected = B - d * u;
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(x1[i], expected[i], tol(B)[i]) << "body " << k << " axis " << i;
+      }
+    }
+    EXPECT_GE(bodies, 3);
+    Vector<3> p, v, a, j;
+    path.at_time(path.duration(), p, v, a, j);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(p[i], P3[i], tol(P3)[i]) << "axis " << i;
+      EXPECT_NEAR(v[i], 0.0, tolerance::kVelocity) << "axis " << i;
+    }
+    if (stop) {
+      // The stop at P2: exactly there.
+      const double t2 = path.transitions()[1].start_time;
+      path.at_time(t2, p, v, a, j);
+      for (int i = 0; i < 3; ++i) EXPECT_NEAR(p[i], P2[i], tol(P2)[i]) << "axis " << i;
+    }
+  }
+}
+
 // fuzz_path 7f038518…: a segment of 1e4 at a norm velocity limit of 1e-3 lasts 1e7 s,
 // beyond the supported range; the transition before it is refused with ErrorOutOfRange.
 // The report names the via point (it named the transition's own target_position,
