@@ -308,6 +308,34 @@ bool hold_for(const Problem1& q, double T, const Tolerances& tol, Candidate& c) 
          std::fabs(c.end_v - q.vf) <= kMargin * tol.v && std::fabs(c.end_a - q.af) <= kMargin * tol.a;
 }
 
+bool wait_at_target(const Prepared& pr, double T, Profile& profile) noexcept {
+  const Problem1& q = pr.q;
+  if (!(q.vf == 0 && q.af == 0)) return false;  // (the common case, at once)
+  // A target at rest can be waited at from the optimum on, so every longer duration
+  // is feasible; step 2's shapes decide at rounding level (strict_position) and
+  // refuse those a rounding short of the exact optimum where the target lies a
+  // rounding short of the minimal stopping position (fuzz_sync: 1.4e-13 short of
+  // it from v0 = -1, where the exact optimum, with an overshoot and return, takes
+  // 3.3e-7 s longer than the optimum within the tolerances; calculate() answered
+  // ErrorNoSolution for durations between the two).
+  CandidateList list;
+  if (optimum_candidates(pr, list) == 0) return false;
+  const Candidate& c = list.c[0];
+  const double wait = T - c.duration;
+  if (!(wait >= 0)) return false;  // (at the optimum itself: the optimum)
+  Profile waited;  // (built aside: a refusal leaves the caller's profile untouched)
+  build_profile(pr, c, waited);
+  // The optimum ends at a = 0 within the tolerance: the hold carries that residue.
+  const State& e = waited.end_state();
+  const double v = e.velocity + e.acceleration * wait;
+  if (v > q.v_max + pr.tol.v_limit || v < q.v_min - pr.tol.v_limit || (wait > 0 && !waited.append(wait, 0.0)) ||
+      !reaches_target(pr, waited)) {
+    return false;
+  }
+  profile = waited;
+  return true;
+}
+
 bool feasible_after_brake(const Prepared& pr, double T) noexcept {
   Candidate c;
   if (hold_for(pr.q, T, pr.tol, c)) return true;
@@ -316,9 +344,12 @@ bool feasible_after_brake(const Prepared& pr, double T) noexcept {
   // mostly fail to spare.)
   if (slow_cruise_within_limits(pr.q, T, pr.tol, c, false)) return true;
   Candidate lo, hi;
-  if (!reachable_range(pr, T, lo, hi)) return false;
-  const double strict = strict_position(pr.q, pr.tol, T);
-  return pr.q.D >= lo.end_p - strict && pr.q.D <= hi.end_p + strict;
+  if (reachable_range(pr, T, lo, hi)) {
+    const double strict = strict_position(pr.q, pr.tol, T);
+    if (pr.q.D >= lo.end_p - strict && pr.q.D <= hi.end_p + strict) return true;
+  }
+  Profile waited;  // as step 2 answers it (profile_for_duration)
+  return wait_at_target(pr, T, waited);
 }
 
 namespace {

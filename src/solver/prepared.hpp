@@ -147,6 +147,11 @@ bool reachable_range(const Prepared& pr, double T, Candidate& lo, Candidate& hi)
 /// a = 5e-5 cannot fit into 2e-5 s; fuzzing).
 bool hold_for(const Problem1& q, double T, const Tolerances& tol, Candidate& c) noexcept;
 
+/// A target at rest (v_f = a_f = 0) waited at: step 1's optimum, then a hold for
+/// the rest of T (after the brake), when that still ends at the target within the
+/// tolerances. Writes the profile (brake included); false for any other target.
+bool wait_at_target(const Prepared& pr, double T, Profile& profile) noexcept;
+
 /// True when a valid profile of duration T (after the brake) reaches the target.
 bool feasible_after_brake(const Prepared& pr, double T) noexcept;
 
@@ -155,6 +160,17 @@ bool feasible_after_brake(const Prepared& pr, double T) noexcept;
 /// `best_only`: only the shortest candidate is wanted; it is left alone in the list.
 int sorted_candidates(const Prepared& pr, CandidateList& list, Types types = Types::Both,
                       bool best_only = false) noexcept;
+
+/// Step 1's optimum after the brake: the shortest candidate (list.c[0]) of the type
+/// the critical length selects, of both when that finds none (rounding at the type
+/// boundary). Returns the count (0: no closed-form candidate).
+inline int optimum_candidates(const Prepared& pr, CandidateList& list) noexcept {
+  const Types types = optimal_type(pr.q, pr.tol);
+  if (sorted_candidates(pr, list, types, true) == 0 && types != Types::Both) {
+    return sorted_candidates(pr, list, Types::Both, true);
+  }
+  return list.n;
+}
 
 /// Step 2 after the brake, T >= 0. Writes the profile (brake included).
 /// `cheap_only`: answer Working, without computing the extremal profiles of

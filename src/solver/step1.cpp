@@ -277,10 +277,10 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
   }
   detail::CandidateList list;
   // The duration set needs every extremal; the optimum alone only the selected type.
-  const detail::Types types = durations ? detail::Types::Both : detail::optimal_type(pr.q, pr.tol);
-  const bool best_only = durations == nullptr;
-  if (detail::sorted_candidates(pr, list, types, best_only) == 0 && types != detail::Types::Both) {
-    detail::sorted_candidates(pr, list, detail::Types::Both, best_only);  // rounding at the type boundary
+  if (durations) {
+    detail::sorted_candidates(pr, list, detail::Types::Both, false);
+  } else {
+    detail::optimum_candidates(pr, list);
   }
   if (list.n == 0) {
     // A target within the position tolerance of where the velocity change alone

@@ -401,6 +401,38 @@ TEST(SolverTest, TheTypeSearchKeepsBothTypesWhenAPulseRampIsWithinTheVelocityTol
   }
 }
 
+TEST(SolverTest, ATargetAtRestIsWaitedAtFromTheOptimumOn) {
+  // Fuzzing (fuzz_sync crash-3bed17b0…, axis 1, and crash-42f1b47b…, axis 0): a
+  // target at rest a rounding short of the minimal stopping position (1.4e-13 from
+  // v0 = -1; 7.9e-14 after a brake from a0 = a_max = 224 at v0 = 0). The optimum
+  // within the tolerances stops there; the exact one overshoots and comes back,
+  // 3.3e-7 s (3.5e-7 s) later. Step 2 decided at rounding level and refused every
+  // duration between the two, and the duration set blocked them, although waiting
+  // at the target after the optimum reaches it at each.
+  const AxisProblem problems[2] = {
+      problem({0.74509803921568629, -0.99999999999999978, 1.0000000000000001e-15}, {0.65045490528973016, -0.0, -0.0},
+              {132.14936473037972, -1, 492571.9452571813, -492571.9452571813, 111.64050044866467}),
+      problem({0, -0.0, 224.37647417721382}, {154.16467013578949, -0.0, -0.0},
+              {0.11561769772097151, -0.11561769772097151, 224.37647417721382, -224.37647417721382,
+               224.37647417721382})};
+  const double exact_optimum[2] = {0.18928659339814188, 2.4588847582832796};
+  for (int k = 0; k < 2; ++k) {
+    const AxisProblem& p = problems[k];
+    Profile opt, prof;
+    DurationSet ds;
+    ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
+    EXPECT_EQ(ds.n_blocked, 0) << k;
+    const double t_min = opt.duration();
+    for (double T : {t_min, t_min + 1e-9, 0.5 * (t_min + exact_optimum[k]), exact_optimum[k], 2 * t_min}) {
+      ASSERT_EQ(solve_for_duration(p, T, prof), Result::Finished) << k << " at " << T;
+      EXPECT_NEAR(prof.duration(), T, 1e-12 * T) << k;
+      EXPECT_TRUE(ProfileIsValid(prof, p)) << k << " at " << T;
+      EXPECT_TRUE(ds.contains(T)) << k << " at " << T;
+    }
+    EXPECT_EQ(solve_for_duration(p, t_min * (1 - 1e-6), prof), Result::ErrorDurationInfeasible) << k;
+  }
+}
+
 TEST(SolverTest, EnumerationRampsIntoAHoldCrossingZeroInTwoPhases) {
   // Forward-only axes, a_max = 1.5e5 against a_min = -0.15 at a jerk of 1e9: the
   // acc1 ramp from a peak of 3.1e4 down to a_min, stored as one phase, ended 7e-12

@@ -545,6 +545,31 @@ TEST(SynchronizerTest, ARefusalBeyondTheSupportedDurationNamesTheDuration) {
   EXPECT_NE(describe(d).find("duration = "), std::string::npos) << describe(d);
 }
 
+TEST(SynchronizerTest, ATargetAtRestIsWaitedAtJustPastItsOptimum) {
+  // Fuzzing (fuzz_sync crash-3bed17b0…): axis 0 stops from v = -1 at a target a
+  // rounding (1.4e-13) short of its minimal stopping position; its optimum within
+  // the tolerances is 0.18928627 s, the exact one 0.18928659 s. A minimum duration
+  // between the two was answered ErrorNoSolution: calculate() takes every duration
+  // from the optimum on for a target at rest, and step 2 refused them.
+  for (const Synchronization mode : {Synchronization::Time, Synchronization::None}) {
+    Input<2> in;
+    in.synchronization = mode;
+    in.minimum_duration = 0.1892864;
+    in.current_position << 0.74509803921568629, 0;
+    in.current_velocity << -0.99999999999999978, 0;
+    in.current_acceleration << 1.0000000000000001e-15, 0;
+    in.target_position << 0.65045490528973016, 0;
+    in.max_velocity << 132.14936473037972, 1;
+    in.max_acceleration << 492571.9452571813, 1;
+    in.max_jerk << 111.64050044866467, 1;
+    in.min_velocity = Vector<2>(-1, -1);
+    Trajectory<2> t;
+    ASSERT_EQ(calculate(in, t), Result::Finished);
+    EXPECT_NEAR(t.profile(0).duration(), in.minimum_duration, 1e-12);
+    EXPECT_TRUE(testing::ProfileIsValid(t.profile(0), detail::axis_problem(in, 0)));
+  }
+}
+
 TEST(SynchronizerTest, PhaseSynchronisedAxesFollowTheLinesStoredStates) {
   // fuzz_sync crash-5b5d1e80…, inside the supported range: the line brakes from
   // a = -29 to its limit, its ramp into a 7314.76-s cruise ends at a = 0 exactly,
