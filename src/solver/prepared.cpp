@@ -36,6 +36,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   }
   q.vf = problem.target.velocity;
   q.af = problem.target.acceleration;
+  widen_for_target(out.tol, q.vf, q.af, q.j);  // (after the brake, which concerns the start alone)
   const double tol_p = out.tol.p;
   auto after_brake = [&](Prepared& p) {
     p.q = q;

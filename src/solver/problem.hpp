@@ -77,6 +77,21 @@ inline void widen_for_start(Tolerances& t, double v0, double a0, double j) noexc
   t.v_limit += tolerance::kTravelRelative * (std::fabs(v0) + a0 * a0 / (2 * j));
 }
 
+/// A target that arrives with a != 0 forces every profile through v_f - a_f²/(2j)
+/// (for a_f > 0; v_f + a_f²/(2j) for a_f < 0), and validate() accepts it up to the
+/// solver's own excess over the limit (target_excess). At that border every
+/// profile's dip lies on the limit tolerance itself, and rounding of the solver's
+/// test decided: v_f = v_min, a_f = a_max = 1e-3, j = 1e6 needs a dip of
+/// a_f²/(2j) = 5e-13 below v_min, which is kLimitSolver's 5e-13; the optimum passed
+/// by 2e-19, every extremal cruising at v_min failed by an ulp, and step 2 refused
+/// the durations T >= 3.68 s the set contains (fuzzing). The limit tolerance
+/// therefore grows by kTravelRelative of the target values as of the start's
+/// (1e-17 there, 45 ulps of v_f; at most 3e-14 of the velocity scale, well inside
+/// the tests' kLimit, twice kLimitSolver).
+inline void widen_for_target(Tolerances& t, double vf, double af, double j) noexcept {
+  t.v_limit += tolerance::kTravelRelative * (std::fabs(vf) + af * af / (2 * j));
+}
+
 /// Which closed form produced a candidate (docs/math/seven_segment.md §"families").
 enum class Family : unsigned char {
   CruiseMax,   // pulse - cruise at v_max - pulse

@@ -38,6 +38,7 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
   q.D = 0;
   q.vf = vf;
   q.af = af;
+  widen_for_target(out.tol, vf, af, q.j);  // (after the brake, which concerns the start alone)
   q.v0 = out.brake.v;
   q.a0 = out.brake.a;
   if (out.brake.n == 0) return Result::Finished;

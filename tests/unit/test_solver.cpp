@@ -611,6 +611,16 @@ TEST(SolverTest, ABlendCarriesTheRoundingOfItsAccelerationChanges) {
   for (const ProblemAt& c : cases) EXPECT_TRUE(StepTwoAnswersInsideTheSet(c));
 }
 
+// Fuzzing (fuzz_step2 crash-f6a9f011…): a target at v_min with a = a_max = 1e-3 at a
+// jerk of 1e6 forces every profile through v_min - a_f²/(2j) = v_min - 5e-13, which is
+// the solver's whole limit excess (kLimitSolver, 5e-13 at this scale). The optimum
+// passed that test by 2e-19 and every extremal cruising at v_min failed it by an ulp,
+// so step 2 answered 3.65 and 3.66 s and refused every T >= 3.68 s the set contains.
+TEST(SolverTest, ATargetOnTheLimitExcessKeepsItsLowerExtremal) {
+  const AxisProblem p{{0, 0, -0.001}, {0.0011489163120986553, -0.001, 0.001}, {0.001, -0.001, 0.001, -0.001, 1000000}};
+  for (double T : {3.65, 3.68, 3.6964363761103214, 4.0, 20.0}) EXPECT_TRUE(StepTwoAnswersInsideTheSet({p, T})) << T;
+}
+
 // Fuzzing (fuzz_step2, 8 findings): motions smaller than the strict feasibility
 // band of step 2 (1e-13 of max(1, |p|)) were answered at durations far below their
 // exact optimum: from a0 = -3.9e-6 at rest the velocity pulse alone ends 4e-15 from
