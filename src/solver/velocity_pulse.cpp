@@ -10,6 +10,7 @@
 
 #include "families.hpp"
 #include "softmotion/core/integrate.hpp"
+#include "softmotion/core/tolerance.hpp"
 
 namespace softmotion::detail {
 
@@ -44,9 +45,20 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   const double as = s * a_s, ae = s * a_e, dvs = s * dv;
   // x > 0 ? x : 0 rather than std::fmax, a library call; both give 0 for NaN.
   const double p2 = (up ? dvj : -dvj) + sq;  // j·dvs, negation being exact
-  double peak = std::sqrt(p2 > 0 ? p2 : 0.0);
-  if (peak < as) peak = as;  // rounding at the ramp boundary
-  if (peak < ae) peak = ae;
+  // At the ramp boundary the peak is the larger end acceleration, and the direct
+  // ramp is the pulse. Within the rounding of the velocities there too: near an end
+  // acceleration of 0 the square root magnifies a gap δ in p2 into a peak of √δ, a
+  // detour of 2√(δ)/j. A brake leaves (v, a) = (-0.5, -1) at jerk 1, whose ramp to
+  // a = 0 lands 2.3e-15 beyond v_min = -1 (the brake's rounding), and the pulse into
+  // the cruise at v_min then rose to a = 4.7e-8 to meet v_min exactly, 9.4e-8 s
+  // longer than the ramp: the lower extremal of step 2 began only that long after
+  // the optimum, and step 2 refused the durations between (fuzzing: 5 brake-start
+  // slivers, 2.4e-9..3.4e-8 s after t_min). The band is kTravelRelative of the
+  // terms of p2, so the ramp ends off v_e by at most kTravelRelative (|Δv| +
+  // (a_s² + a_e²)/(2j)): the velocity rounding the tolerances carry (tolerance.hpp).
+  const double top = as > ae ? as : ae;
+  const double band = tolerance::kTravelRelative * (std::fabs(dvj) + sq);
+  double peak = p2 > top * top + band ? std::sqrt(p2) : top;
   const bool held = peak > A;
   if (held) {
     // Never below a start or end acceleration that lies on the limit within

@@ -621,6 +621,38 @@ TEST(SolverTest, ATargetOnTheLimitExcessKeepsItsLowerExtremal) {
   for (double T : {3.65, 3.68, 3.6964363761103214, 4.0, 20.0}) EXPECT_TRUE(StepTwoAnswersInsideTheSet({p, T})) << T;
 }
 
+// Fuzzing (fuzz_step2, 5 findings): after a brake the velocity pulse into the cruise
+// at a limit insisted on meeting that limit exactly although its direct ramp lands
+// within rounding beyond it: a brake of 0.414 s leaves (v, a) = (-0.5, -1) at jerk 1,
+// whose ramp to a = 0 ends 2.3e-15 beyond v_min = -1, and the pulse rose to a = 4.7e-8
+// instead, 9.4e-8 s longer. Step 2's lower extremal began only that long after the
+// optimum, and durations between (2.4e-9 .. 3.4e-8 s after t_min) were refused.
+TEST(SolverTest, APulseWithinRoundingOfItsRampIsTheRamp) {
+  const ProblemAt cases[] = {
+      {{{0, -1.0000000000000001e-15, -1.4142135623730958},
+        {-0.94280904158207002, 1, 0},
+        {1, -0.99999999999999989, 1, -1, 1}},
+       4.4142135676719896},
+      {{{0, 0.09999389639124133, 0.099609369039444576},
+        {0.14254116298599392, -0.061174922321979817, 0.088119325551232169},
+        {0.10000000000000001, -0.10000000000000001, 0.10000000000000001, -0.10000000000000001, 0.10000000000000001}},
+       5.3733272361140951},
+      {{{0, 0, -301.94424923064446},
+        {-1887.0776026217061, 3.5335719431507107, 0},
+        {455.85164821728705, -455.85164821728705, 677.17536742436391, -677.17536742436391, 100}},
+       7.3060972600386158},
+      {{{1.0000000000000001e-15, -1.0000000000000001e-15, 113.53927349610804},
+        {8.557463722369535e-05, 0.00013613361996434037, 113.53840724367328},
+        {8.9215167844811134, -8.921516784481117, 722.47617403175593, -715.20234722959128, 722.47617403175593}},
+       0.62860826878327702},
+      {{{0, 0.10745434182848261, 0.099609369039444576},
+        {0.14709793455160972, -0.068635823143417124, 0.088119325551232169},
+        {0.10746090082143731, -0.10746090082143731, 0.10000000000000001, -0.10000000000000001, 0.10000000000000001}},
+       5.5225407103135398},
+  };
+  for (const ProblemAt& c : cases) EXPECT_TRUE(StepTwoAnswersInsideTheSet(c));
+}
+
 // Fuzzing (fuzz_step2, 8 findings): motions smaller than the strict feasibility
 // band of step 2 (1e-13 of max(1, |p|)) were answered at durations far below their
 // exact optimum: from a0 = -3.9e-6 at rest the velocity pulse alone ends 4e-15 from
@@ -682,8 +714,10 @@ void ExpectStepTwoAgreesWithTheSet(const AxisProblem& p, const DurationSet& ds, 
 // (0.571 s at a = -0.0143, a jerk of 0.1) the positions reachable are the target's
 // within rounding, and no closed form had a root there: the set said every
 // duration was feasible. Where one had (23.85 s, 0.351 s), step 2's extremals,
-// which reach the limits exactly, open 1.4e-7 s (2.5e-9 s) later. The set's edge is
-// now found on step 2's own feasibility test.
+// which reach the limits exactly, opened 1.4e-7 s (2.5e-9 s) later. The set's edge is
+// now found on step 2's own feasibility test; and since the pulses into those limits
+// take the direct ramp within rounding (APulseWithinRoundingOfItsRampIsTheRamp),
+// step 2 opens at the closed form's root itself, which the set then contains.
 TEST(SolverTest, AHeldStartOnTheBorderIsFeasibleAgainFromWhereStepTwoOpens) {
   const ProblemAt cases[] = {
       {{{1.0000000000000001e-15, -1.0000000000000001e-15, -0.014281448724441082},
@@ -703,7 +737,7 @@ TEST(SolverTest, AHeldStartOnTheBorderIsFeasibleAgainFromWhereStepTwoOpens) {
   for (const ProblemAt& c : cases) {
     DurationSet ds;
     ASSERT_TRUE(OneBlockedStretch(c.p, ds));
-    EXPECT_FALSE(ds.contains(c.T)) << c.T;
+    EXPECT_EQ(ds.contains(c.T), &c != &cases[0]) << c.T;  // (the closed forms' roots)
     const double edge = ds.blocked[0].hi;
     for (double T : {c.T, 0.5 * (ds.blocked[0].lo + edge), edge * (1 + 1e-9), edge * 1.01, edge + 1}) {
       ExpectStepTwoAgreesWithTheSet(c.p, ds, T);
