@@ -311,6 +311,28 @@ inline double distance_to_edge(const DurationSet& ds, double T) noexcept {
   return d;
 }
 
+/// The exact optimum `opt` never leaves the end tolerance of its start: every
+/// position it passes lies within tol_p = kPosition·max(1, |p0|, |pf|) of p0
+/// (docs/reliability.md, "Tolerances and how they scale"; position_extrema covers
+/// the phase interiors). Step 1's t_min is the exact optimum, which must land on D
+/// itself; for such a motion the position plays no part in what the tolerances
+/// accept (staying put is within them), so a valid profile that matches the end
+/// velocity and acceleration may be shorter than t_min by as much as t_min: the
+/// set is conservative there by construction, not wrong, and a step-2 answer below
+/// t_min is a valid trajectory (the reference checker still judges it). Fuzzing:
+/// D = 1e-15 from a0 = 1.5e-6 at j = 0.84, whose optimum (3.6e-5 s) spans 1e-15,
+/// finished 9.4e-16 from its target at 1.5e-5 s; D = 1e-15 from a0 = 1.19e-3 at
+/// j = 1e5 at 3.1e-8 s against t_min = 2.0e-6 s. (A band of the kind
+/// (c·tol_p/j)^(1/3) for every |D| <= tol_p would be 9e-3 s at j = 0.84, and would
+/// also cover starts with momentum, v0 = 1 leaving and coming back to D = 0, where
+/// the tolerance buys only tol_p/|v| = 1e-8 s; the optimum's own extent decides.)
+inline bool optimum_within_position_tolerance(const Profile& opt, const AxisProblem& p) noexcept {
+  const double pscale = std::fmax(std::fabs(p.current.position), std::fabs(p.target.position));
+  const double tol_p = tolerance::scaled(tolerance::kPosition, pscale);
+  const PositionExtrema x = opt.position_extrema();
+  return x.max_position - p.current.position <= tol_p && p.current.position - x.min_position <= tol_p;
+}
+
 /// Within this distance of an edge, contains(T) and step 2 may disagree by rounding
 /// (the synchronisation layer treats T within 1e-9 relative of an optimum as it).
 inline double edge_band(double T) noexcept { return 1e-9 * (T > 1 ? T : 1); }

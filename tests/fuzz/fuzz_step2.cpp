@@ -10,7 +10,9 @@
 //    only beyond the supported range of ALGORITHM.md §8), and away from the set's
 //    edges DurationSet::contains(T) ⇔ Finished (contains ⇒ Finished beyond 1e-9
 //    relative of an edge, Finished ⇒ contains beyond 1e-6: the set may be
-//    conservative by what the end-state tolerance lets the duration move);
+//    conservative by what the end-state tolerance lets the duration move, and
+//    below t_min altogether when the exact optimum never leaves the position
+//    tolerance, optimum_within_position_tolerance in fuzz_check.hpp);
 //  * a profile is finite, valid (reference checker) and lasts T.
 #include <cstddef>
 #include <cstdint>
@@ -87,7 +89,11 @@ void check(Bytes& b, const Options& o, const AxisProblem& p0, bool velocity) {
     // motions (a position tolerance of 100 at 1e10): a valid profile or a clear code
     // is the contract there, and the synchronisation answers a refusal with a code.
     const bool in_range = in_supported_range(p, T);
-    const bool must_agree = in_range && (ds.contains(T) ? d > edge_band(T) : d > 1e-6 * (T > 1 ? T : 1));
+    // (Finished below t_min is not held against the set when the exact optimum
+    // never leaves the position tolerance: optimum_within_position_tolerance.)
+    const bool early_ok = !velocity && T < ds.t_min && r == Result::Finished && optimum_within_position_tolerance(opt, p);
+    const bool must_agree =
+        in_range && !early_ok && (ds.contains(T) ? d > edge_band(T) : d > 1e-6 * (T > 1 ? T : 1));
     if (must_agree && ds.contains(T) != (r == Result::Finished)) {
       finding(std::string("DurationSet::contains(T) = ") + (ds.contains(T) ? "true" : "false") + " but step 2 gives " +
                   to_string(r) + "; set t_min " + number(ds.t_min) + ", " + std::to_string(ds.n_blocked) +
