@@ -56,9 +56,15 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   // slivers, 2.4e-9..3.4e-8 s after t_min). The band is kTravelRelative of the
   // terms of p2, so the ramp ends off v_e by at most kTravelRelative (|Δv| +
   // (a_s² + a_e²)/(2j)): the velocity rounding the tolerances carry (tolerance.hpp).
+  // Where the test decides, p2 ≈ top² <= 2 sq, so |j Δv| <= 2 sq and 3 sq bounds
+  // those terms (one multiplication fewer than |j Δv| + sq on this hot path).
   const double top = as > ae ? as : ae;
-  const double band = tolerance::kTravelRelative * (std::fabs(dvj) + sq);
-  double peak = p2 > top * top + band ? std::sqrt(p2) : top;
+  const double band = 3 * tolerance::kTravelRelative * sq;
+  // (The root taken unconditionally, of an argument known >= 0: then both sides
+  // are plain values and the choice a select, not a branch on p2 that measured 4 %
+  // of a 7-axis calculation.)
+  const double root = std::sqrt(p2 > 0 ? p2 : 0.0);
+  double peak = p2 > top * top + band ? root : top;
   const bool held = peak > A;
   if (held) {
     // Never below a start or end acceleration that lies on the limit within
