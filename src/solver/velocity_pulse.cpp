@@ -54,15 +54,17 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   // longer than the ramp: the lower extremal of step 2 began only that long after
   // the optimum, and step 2 refused the durations between (fuzzing: 5 brake-start
   // slivers, 2.4e-9..3.4e-8 s after t_min). The band is kTravelRelative of the
-  // terms of p2, so the ramp ends off v_e by at most kTravelRelative (|Δv| +
-  // (a_s² + a_e²)/(2j)): the velocity rounding the tolerances carry (tolerance.hpp).
-  // Where the test decides, p2 ≈ top² <= 2 sq, so |j Δv| <= 2 sq and 3 sq bounds
-  // those terms (one multiplication fewer than |j Δv| + sq on this hot path).
+  // terms of p2, j|Δv| and sq = (a_s² + a_e²)/2, so the ramp ends off v_e by at most
+  // that over j: the velocity rounding the tolerances carry (tolerance.hpp). Where
+  // the test decides, p2 ≈ top² <= 2 sq, so j|Δv| <= 2 sq and 3 sq bounds both terms.
+  // (The band from sq alone and the root of an argument known >= 0, so that the
+  // peak is a select: a first form, the root of p2 chosen by a branch and a band of
+  // j|Δv| + sq, cost 3-4 % of a 7-axis calculation; this one is within the noise.)
+  // Both end accelerations opposite to the pulse (top < 0) take the ramp too: the
+  // root, |top|, was a detour up to +|top| and back, 4|top|/j longer for the same
+  // velocity change.
   const double top = as > ae ? as : ae;
   const double band = 3 * tolerance::kTravelRelative * sq;
-  // (The root taken unconditionally, of an argument known >= 0: then both sides
-  // are plain values and the choice a select, not a branch on p2 that measured 4 %
-  // of a 7-axis calculation.)
   const double root = std::sqrt(p2 > 0 ? p2 : 0.0);
   double peak = p2 > top * top + band ? root : top;
   const bool held = peak > A;
