@@ -165,6 +165,19 @@ Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profil
   // (The blend (1-λ) lo + λ hi carries the rounding of both extremals' end positions:
   // at T = 9654 s they lie 5e9 apart around a target at 0, fuzzing.)
   if (!blend(pr, lo, hi, blended) || !reaches_target(pr, blended, std::fabs(lo.end_p) + std::fabs(hi.end_p))) {
+    // An extremal beyond the plain position tolerance but within the rounding it
+    // carries (is_valid's allowance) is itself the answer: from a0 = a_max = 251 at a
+    // jerk of 15849, a hold at a_min = -0.001 for 4037 s ends 1.26e-8 short of D
+    // (tol.p = 1e-8), the other extremal lies 9.7e5 beyond it, and the blend of the
+    // two, 1.3e-14 of the far one, was refused: step 2 answered error_no_solution
+    // 6e-9 s after t_min (fuzzing). Only on this failure path.
+    for (const Candidate* c : {&lo, &hi}) {
+      build_profile(pr, *c, blended);
+      if (reaches_target(pr, blended, 0)) {
+        profile = blended;
+        return Result::Finished;
+      }
+    }
     return fallback_failure(pr, T + pr.brake.duration);
   }
   profile = blended;

@@ -653,6 +653,20 @@ TEST(SolverTest, APulseWithinRoundingOfItsRampIsTheRamp) {
   for (const ProblemAt& c : cases) EXPECT_TRUE(StepTwoAnswersInsideTheSet(c));
 }
 
+// Fuzzing (fuzz_step2, 3 findings): from a0 = a_max = 251 at a jerk of 15849, the
+// lower extremal holds a_min = -0.001 for 4037 s and ends 1.26e-8 short of D, beyond
+// tol.p = 1e-8 but within the rounding it carries; the upper one lies 9.7e5 beyond D,
+// and their blend (1.3e-14 of the far one) was refused: error_no_solution 6e-9 s
+// after t_min. The extremal itself is the answer.
+TEST(SolverTest, AnExtremalWithinItsCarriedRoundingAnswersWhenTheBlendCannot) {
+  const AxisLimits l{241.22460658178898, -241.22460658178898, 251.18864315095772, -0.001, 15848.931924611108};
+  const AxisProblem p{{0, 0, 251.18864315095772}, {2.511886431509577e-07, 239.23407072902148, 251.18864315095772}, l};
+  for (double T : {4038.4885806697353, 4038.4885806685429}) EXPECT_TRUE(StepTwoAnswersInsideTheSet({p, T})) << T;
+  const AxisLimits m{251.18864315095772, -251.18864315095772, 251.18864315095772, -0.001, 15848.931924611108};
+  const AxisProblem q{{0, 0, 251.18864315095772}, {2.511886431509577e-07, 249.19810729819022, 251.18864315095772}, m};
+  EXPECT_TRUE(StepTwoAnswersInsideTheSet({q, 4043.2553569893621}));
+}
+
 // Fuzzing (fuzz_step2, 8 findings): motions smaller than the strict feasibility
 // band of step 2 (1e-13 of max(1, |p|)) were answered at durations far below their
 // exact optimum: from a0 = -3.9e-6 at rest the velocity pulse alone ends 4e-15 from
