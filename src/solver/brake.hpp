@@ -39,8 +39,8 @@ struct Brake {
 [[nodiscard]] inline bool in_admissible_set(double v, double a, const Lim& l, const Tolerances& tol) noexcept {
   const double ramp = a * a / (2 * l.j);
   const bool accel_ok = (a <= l.a_max + tol.a_limit) & (a >= l.a_min - tol.a_limit);
-  const bool upper_ok = v + (a > 0 ? ramp : 0.0) <= l.v_max + tol.v_limit;
-  const bool lower_ok = v - (a < 0 ? ramp : 0.0) >= l.v_min - tol.v_limit;
+  const bool upper_ok = v + if_greater(a, 0.0, ramp, 0.0) <= l.v_max + tol.v_limit;
+  const bool lower_ok = v - if_greater(0.0, a, ramp, 0.0) >= l.v_min - tol.v_limit;
   return accel_ok & upper_ok & lower_ok;
 }
 

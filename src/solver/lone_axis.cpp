@@ -74,8 +74,8 @@ inline Result velocity_from_inside(const State& current, double vf, double af, c
   // spare its two divisions; the margin of 1e-12 keeps this side of the bound
   // whatever the rounding, so the lane never skips a check the general path makes.
   const double v0 = current.velocity;
-  const double stop0 = v0 > 0 ? -L.min_acceleration : L.max_acceleration;
-  const double startf = vf > 0 ? L.max_acceleration : -L.min_acceleration;
+  const double stop0 = if_greater(v0, 0.0, -L.min_acceleration, L.max_acceleration);
+  const double startf = if_greater(vf, 0.0, L.max_acceleration, -L.min_acceleration);
   if (profile.duration() <= 1e4 && v0 * v0 * startf + vf * vf * stop0 <= (2e4 * (1 - 1e-12)) * stop0 * startf &&
       std::fabs(current.position) <= 1e6) {
     return Result::Finished;

@@ -63,7 +63,7 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   // Both end accelerations opposite to the pulse (top < 0) take the ramp too: the
   // root, |top|, was a detour up to +|top| and back, 4|top|/j longer for the same
   // velocity change.
-  const double top = as > ae ? as : ae;
+  const double top = larger(as, ae);
   const double band = 3 * tolerance::kTravelRelative * sq;
   const double root = std::sqrt(p2 > 0 ? p2 : 0.0);
   double peak = p2 > top * top + band ? root : top;

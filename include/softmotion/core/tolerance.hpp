@@ -68,10 +68,10 @@ inline constexpr double kMinControlPeriod = 1e-9;
 /// norm is a mistake (wrong component order, unnormalised data), not rounding.
 inline constexpr double kQuaternionNorm = 1e-6;
 
-/// `tol * max(1, |reference|)`.
-[[nodiscard]] constexpr double scaled(double tol, double reference) noexcept {
-  const double r = detail::magnitude(reference);
-  return r > 1.0 ? tol * r : tol;
+/// `tol * max(1, |reference|)`. (tol · 1 is tol exactly; the maximum without a
+/// branch, which was mispredicted on every other problem whose scales straddle 1.)
+[[nodiscard]] inline double scaled(double tol, double reference) noexcept {
+  return tol * detail::larger(detail::magnitude(reference), 1.0);
 }
 
 }  // namespace softmotion::tolerance
