@@ -614,5 +614,50 @@ TEST(SynchronizerTest, PhaseSynchronisedAxesFollowTheLinesStoredStates) {
   }
 }
 
+TEST(SynchronizerTest, ALineIsNotTakenAlongADisplacementOffItByMoreThanItsAxesRounding) {
+  // fuzz_sync crash-2df26ee5…: axis 0 at p = 1e10 (beyond the supported range)
+  // moves at -4e5, axes 1, 4 and 5 (near 0, inside it) move -2.6e-3. The direction
+  // comes from the velocity (the displacement is 2558 against positions of 2e10),
+  // and the collinearity test allowed the displacement 1e-12 of all the positions
+  // together, 0.02, off it: axis 1 followed the line and ended at +1.02e-3 instead
+  // of -2.56e-3 (tolerance 1e-8). Whatever it answers, no axis may end off its
+  // target.
+  Input<6> in;
+  in.synchronization = Synchronization::Phase;
+  in.minimum_duration = 9906.9077592126341;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 0.0040000000000000001;
+  in.current_position << 10000000000, 0, 0, 0, 0, 0;
+  in.current_velocity << -401009.71194118378, 0.15987073749948352, 0, 0, 0, 0.15992691826604832;
+  in.current_acceleration.setZero();
+  in.target_position << 9999997442.3380814, -0.00255766191860753, 1.0000000000000001e-15, 1.0000000000000001e-15,
+      -0.00255766191860753, -0.00255766191860753;
+  in.target_velocity.setZero();
+  in.target_acceleration.setZero();
+  in.max_velocity << 507094.480888866, 0.15987073749948352, 0.15992691826604832, 0.5764800915198548,
+      0.5764800915198548, 0.15992691826604832;
+  in.max_acceleration << 100846810.03511645, 0.15992691826604832, 0.15992691826604832, 0.5764800915198548,
+      0.5764800915198548, 0.15992691826604832;
+  in.max_jerk << 1000, 0.15992691826604832, 0.15992691826604832, 0.5764800915198548, 0.5764800915198548,
+      0.15992691826604832;
+  Vector<6> vmin, amin;
+  vmin << -507094.480888866, -0.15987073749948352, -0.15992691826604832, -0.5764800915198548, -0.5764800915198548,
+      -0.15992691826604832;
+  amin << -4259497.406301138, -0.15992691826604832, -0.15992691826604832, -0.5764800915198548, -0.5764800915198548,
+      -0.15992691826604832;
+  in.min_velocity = vmin;
+  in.min_acceleration = amin;
+  detail::LineProblem<6> lp;
+  EXPECT_FALSE(detail::make_line<6>(in, lp));  // axis 1's displacement is 2.6e-3 off the velocity's direction
+  Trajectory<6> t;
+  const Result r = calculate(in, t);
+  ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
+  if (r != Result::Finished) return;
+  EXPECT_NE(t.synchronization(), Synchronization::Phase);
+  for (int i = 1; i < 6; ++i) {
+    EXPECT_NEAR(t.profile(i).end_state().position, in.target_position[i], tolerance::kPosition) << "axis " << i;
+  }
+}
+
 }  // namespace
 }  // namespace softmotion
