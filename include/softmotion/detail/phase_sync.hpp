@@ -35,20 +35,24 @@ bool parallel(const Vector<N>& x, const Vector<N>& u, double offset = 0.0) noexc
   return (x - x.dot(u) * u).norm() <= kCollinearTolerance * (n + offset);
 }
 
-/// The displacement's off-line part, axis by axis, within the rounding of that
-/// axis's own positions: |d_i - (d.u) u_i| <= tol (|d| + |p0_i| + |pf_i|). Axis i
-/// ends at p0_i + u_i (d.u), that is d_i's off-line part r_i away from its target,
-/// so the norm test above, whose offset is every axis's positions together, let
-/// an axis at 0 be off by 1e-12 of another axis's position: a line along a
-/// velocity of -4e5 at p = 1e10 took axis 1's displacement of -2.6e-3 (its
+/// The displacement's off-line part, axis by axis, within the rounding that can
+/// reach that axis: |d_i - (d.u) u_i| <= tol (|d| + |p0_i| + |pf_i| + |u_i| P),
+/// P = |p0| + |pf| (`position_scale`, the norm test's offset). With d = D u + e, e the rounding of the
+/// positions, the off-line part is e_i - (e.u) u_i: axis i's own positions' share
+/// and, through d.u, u_i times everyone's (a displacement of 3.7e-9 from p = 0
+/// off by 2.5e-17 because the other axes' start near 1 to 3); u's own rounding adds
+/// ulps of |d|. Axis i ends at p0_i + u_i (d.u), its off-line part away from its
+/// target, so the norm test alone, whose offset is P for every axis, let an axis
+/// with a tiny share be off by 1e-12 of another axis's positions: a line along a
+/// velocity of -4e5 at p = 1e10 took axis 1's displacement of -2.6e-3 (u_1 = 4e-7,
 /// tolerance 1e-8) as rounding within 0.02 and ended it at +1.0e-3 (fuzz_sync).
-/// A displacement built as pf_i = p0_i + u_i D rounds by an ulp of |p0_i| and
-/// |pf_i| and u's ulps of |d|, far inside this bound.
 template <int N>
-bool displacement_parallel(const Vector<N>& d, const Vector<N>& u, const Vector<N>& p0, const Vector<N>& pf) noexcept {
+bool displacement_parallel(const Vector<N>& d, const Vector<N>& u, const Vector<N>& p0, const Vector<N>& pf,
+                           double position_scale) noexcept {
   const double n = d.norm(), s = d.dot(u);
   for (int i = 0; i < d.size(); ++i) {
-    if (!(std::fabs(d[i] - s * u[i]) <= kCollinearTolerance * (n + std::fabs(p0[i]) + std::fabs(pf[i])))) return false;
+    const double bound = kCollinearTolerance * (n + std::fabs(p0[i]) + std::fabs(pf[i]) + std::fabs(u[i]) * position_scale);
+    if (!(std::fabs(d[i] - s * u[i]) <= bound)) return false;
   }
   return true;
 }
@@ -85,7 +89,7 @@ bool make_line(const Input<N>& in, LineProblem<N>& out) noexcept {
   for (const Vector<N>* c : candidates) {
     if (!parallel<N>(*c, out.u, c == &d ? position_scale : 0.0)) return false;
   }
-  if (!displacement_parallel<N>(d, out.u, in.current_position, in.target_position)) return false;
+  if (!displacement_parallel<N>(d, out.u, in.current_position, in.target_position, position_scale)) return false;
   AxisProblem& p = out.line;
   p.current = State{0.0, in.current_velocity.dot(out.u), in.current_acceleration.dot(out.u)};
   p.target = State{d.dot(out.u), in.target_velocity.dot(out.u), in.target_acceleration.dot(out.u)};
