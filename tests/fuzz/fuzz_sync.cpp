@@ -394,10 +394,22 @@ void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& 
   }
   const int n = in.axes();
   Vector<N> p = Vector<N>::Zero(n), v = p, a = p, j = p;
+  // The distance the motion travels: the axes' stored states are p0_i + u_i s_k,
+  // and at_time adds v_k τ + a_k τ²/2 + j τ³/6 to them, each rounded by ε of the
+  // positions reached and the distance covered, so the off-line part of the
+  // error vector is a few ε of |p0| plus the path (at most the sum of the axes'
+  // paths). The start and end velocities times T do not bound that path: a line
+  // from rest arriving at a = a_max = 5.2e5 with a_min = -124 must first reach
+  // v = -a²/(2j) = -2.6e5 and brake from there, travelling 2.7e8 for a
+  // displacement of 7.5e-9 (fuzz_sync af7b493e: 6.7e-9 off the line at t = 687 s,
+  // 2.4e-17 of that path, against 1e-9 of a scale of 4.7 without it).
+  double path = 0;
+  for (int i = 0; i < in.axes(); ++i) path += travel(t.profile(i)).path;
   const double scale = 1 + in.current_position.norm() + (in.target_position - in.current_position).norm() +
-                       (in.current_velocity.norm() + in.target_velocity.norm()) * T;
+                       (in.current_velocity.norm() + in.target_velocity.norm()) * T + path;
   // Inside the supported range the axes stay on the line within 1e-9 of the
-  // motion's scale. Beyond it the contract is a valid profile as the stored states
+  // motion's scale (1e-9 is 4.5e6 ε: a real drift off the line, 7.4e-6 after a
+  // cruise of 1.3e3, is still caught, and the end positions are held to 1e-8). Beyond it the contract is a valid profile as the stored states
   // give it (docs/reliability.md "Beyond it"): each axis's states carry their own
   // rounding, which grows with ε·|Δa|·T² (an acceleration of 2.8e3 braked, then
   // 7e5 s: 0.03 off the line at a scale of 10), so the line holds within the sum
