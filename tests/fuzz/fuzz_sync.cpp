@@ -330,8 +330,30 @@ bool lasts_beyond_range(const Input<N>& in) {
     }
     if (detail::synchronised(in, i)) synced.push_back(i);
   }
-  return in.synchronization != Synchronization::None && !synced.empty() &&
-         testing::reference_common_duration(in, sets, synced) > longest;
+  if (in.synchronization == Synchronization::None || synced.empty()) return false;
+  double common = testing::reference_common_duration(in, sets, synced);
+  // A discrete duration is the first multiple of the period from there on that
+  // every set accepts: the scan's common duration can be an optimum of 5.6e-7 s
+  // whose set is blocked from there to 703787.06 s (a cruise at 130.8 over
+  // 7.3e-5 with v_min = -2.2e-3: any longer motion overshoots and crawls back),
+  // so the first multiple of 1 ms, and every one up to 703787.063 s, is refused
+  // (fuzz_sync daec1ae3). A multiple some set refuses jumps to that set's next
+  // feasible duration, as the checker's own scan does (sync_check.hpp).
+  if (in.duration_discretization == DurationDiscretization::Discrete) {
+    const double dt = in.control_period;
+    double c = detail::next_multiple(common, dt);
+    for (int step = 0; step < 1024 && std::isfinite(c) && c <= longest; ++step) {
+      double next = c;
+      for (int i : synced) {
+        const DurationSet& s = sets[static_cast<std::size_t>(i)];
+        if (!detail::accepts(s, s.t_min, c)) next = std::fmax(next, s.next_feasible(c));
+      }
+      if (next == c) break;
+      c = std::fmax(c + dt, detail::next_multiple(next, dt));
+    }
+    common = c;
+  }
+  return common > longest;
 }
 
 template <int N>
