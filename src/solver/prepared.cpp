@@ -309,24 +309,42 @@ bool hold_for(const Problem1& q, double T, const Tolerances& tol, Candidate& c) 
          std::fabs(c.end_v - q.vf) <= kMargin * tol.v && std::fabs(c.end_a - q.af) <= kMargin * tol.a;
 }
 
-bool wait_at_target(const Prepared& pr, double T, Profile& profile) noexcept {
+bool wait_at_rest(const Prepared& pr, double T, Profile& profile) noexcept {
   const Problem1& q = pr.q;
-  if (!(q.vf == 0 && q.af == 0)) return false;  // (the common case, at once)
-  // A target at rest can be waited at from the optimum on, so every longer duration
-  // is feasible; step 2's shapes decide at rounding level (strict_position) and
-  // refuse those a rounding short of the exact optimum where the target lies a
-  // rounding short of the minimal stopping position (fuzz_sync: 1.4e-13 short of
-  // it from v0 = -1, where the exact optimum, with an overshoot and return, takes
-  // 3.3e-7 s longer than the optimum within the tolerances; calculate() answered
-  // ErrorNoSolution for durations between the two).
+  // (The common case, at once: neither end at rest.)
+  const bool start_at_rest = (q.v0 == 0) & (q.a0 == 0) & (pr.brake.n == 0);
+  if (!((q.vf == 0 && q.af == 0) || start_at_rest)) return false;
+  // A motion with an end at rest can be waited at from the optimum on, so every
+  // longer duration is feasible; step 2's shapes decide at rounding level and can
+  // refuse some of them:
+  //  * a target a rounding short of the minimal stopping position (strict_position;
+  //    fuzz_sync: 1.4e-13 short of it from v0 = -1, where the exact optimum, with an
+  //    overshoot and return, takes 3.3e-7 s longer than the optimum within the
+  //    tolerances; calculate() answered ErrorNoSolution for durations between);
+  //  * from rest to a target on the velocity limit a rounding above it (fuzz_sync
+  //    14b9951e: v_f = v_max + 1.3e-15, whose optimum's two ramps end at
+  //    a = 1.9e-8, within the tolerance of a_f = 7.7e-16): no stretched shape
+  //    reaches (v_f, a_f) for 3.1e-8 s after the optimum of 4.6453e-3 s, and the
+  //    duration set blocked that stretch while calculate() takes every duration
+  //    from the optimum on for a start at rest (resting_set_is_known).
+  // A start at rest waits there first: its state does not move, so the optimum
+  // after it ends exactly where the optimum does. A target at rest is waited at
+  // after the optimum, whose end a = 0 within the tolerance the hold carries.
   CandidateList list;
   if (optimum_candidates(pr, list) == 0) return false;
   const Candidate& c = list.c[0];
   const double wait = T - c.duration;
   if (!(wait >= 0)) return false;  // (at the optimum itself: the optimum)
   Profile waited;  // (built aside: a refusal leaves the caller's profile untouched)
+  if (start_at_rest) {
+    waited.reset(pr.start);
+    if ((wait > 0 && !waited.append(wait, 0.0)) || !waited.append(c.t, c.jerk, c.n) || !reaches_target(pr, waited)) {
+      return false;
+    }
+    profile = waited;
+    return true;
+  }
   build_profile(pr, c, waited);
-  // The optimum ends at a = 0 within the tolerance: the hold carries that residue.
   const State& e = waited.end_state();
   const double v = e.velocity + e.acceleration * wait;
   if (v > q.v_max + pr.tol.v_limit || v < q.v_min - pr.tol.v_limit || (wait > 0 && !waited.append(wait, 0.0)) ||
@@ -350,7 +368,7 @@ bool feasible_after_brake(const Prepared& pr, double T) noexcept {
     if (pr.q.D >= lo.end_p - strict && pr.q.D <= hi.end_p + strict) return true;
   }
   Profile waited;  // as step 2 answers it (profile_for_duration)
-  return wait_at_target(pr, T, waited);
+  return wait_at_rest(pr, T, waited);
 }
 
 namespace {

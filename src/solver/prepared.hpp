@@ -147,10 +147,12 @@ bool reachable_range(const Prepared& pr, double T, Candidate& lo, Candidate& hi)
 /// a = 5e-5 cannot fit into 2e-5 s; fuzzing).
 bool hold_for(const Problem1& q, double T, const Tolerances& tol, Candidate& c) noexcept;
 
-/// A target at rest (v_f = a_f = 0) waited at: step 1's optimum, then a hold for
-/// the rest of T (after the brake), when that still ends at the target within the
-/// tolerances. Writes the profile (brake included); false for any other target.
-bool wait_at_target(const Prepared& pr, double T, Profile& profile) noexcept;
+/// A motion waited at its end at rest: a start at rest (no brake) holds first, then
+/// step 1's optimum; otherwise a target at rest (v_f = a_f = 0) is reached by the
+/// optimum and held for the rest of T (after the brake), when that still ends at
+/// the target within the tolerances. Writes the profile (brake included); false
+/// when neither end is at rest.
+bool wait_at_rest(const Prepared& pr, double T, Profile& profile) noexcept;
 
 /// True when a valid profile of duration T (after the brake) reaches the target.
 bool feasible_after_brake(const Prepared& pr, double T) noexcept;

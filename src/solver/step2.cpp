@@ -197,9 +197,9 @@ Result profile_for_duration(const Prepared& pr, double T, Profile& profile, bool
     build_profile(pr, hold, profile);
     return Result::Finished;
   }
-  // Nor a target at rest waited at after the optimum (wait_at_target; counted by
-  // feasible_after_brake too).
-  if (r == Result::ErrorDurationInfeasible && wait_at_target(pr, T, profile)) return Result::Finished;
+  // Nor an end at rest waited at, before or after the optimum (wait_at_rest;
+  // counted by feasible_after_brake too).
+  if (r == Result::ErrorDurationInfeasible && wait_at_rest(pr, T, profile)) return Result::Finished;
   return r;
 }
 

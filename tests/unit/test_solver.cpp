@@ -433,6 +433,30 @@ TEST(SolverTest, ATargetAtRestIsWaitedAtFromTheOptimumOn) {
   }
 }
 
+TEST(SolverTest, AStartAtRestIsWaitedAtBeforeItsOptimum) {
+  // Fuzzing (fuzz_sync crash-14b9951e…, axis 0): from rest to v_f = v_max + 1.3e-15
+  // (accepted within the limit excess) and a_f = 7.7e-16. The optimum, two ramps,
+  // ends at a = 1.9e-8, within the acceleration tolerance; no stretched shape reaches
+  // (v_f, a_f) for 3.1e-8 s after it, so step 2 refused those durations and the
+  // duration set blocked (4.6453414e-3, 4.6453721e-3) s, while calculate() takes
+  // every duration from the optimum on for a start at rest. Waiting at the start
+  // first reaches the target at each.
+  const AxisProblem p = problem({0, 0, 0}, {0.0050062068786215887, 2.1553666187231606, 7.6541825044320912e-16},
+                                {2.1553666187231593, -2.1553666187231593, 6162.8438805822416, -5.3268624710543744,
+                                 399526.75880923902});
+  Profile opt, prof;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
+  EXPECT_EQ(ds.n_blocked, 0);
+  const double t_min = opt.duration();
+  for (double T : {t_min + 1e-9, t_min + 1.5e-8, 0.0046453720631298556, 2 * t_min}) {
+    ASSERT_EQ(solve_for_duration(p, T, prof), Result::Finished) << "at " << T;
+    EXPECT_NEAR(prof.duration(), T, 1e-12 * T);
+    EXPECT_TRUE(ProfileIsValid(prof, p)) << "at " << T;
+    EXPECT_TRUE(ds.contains(T)) << "at " << T;
+  }
+}
+
 TEST(SolverTest, EnumerationRampsIntoAHoldCrossingZeroInTwoPhases) {
   // Forward-only axes, a_max = 1.5e5 against a_min = -0.15 at a jerk of 1e9: the
   // acc1 ramp from a peak of 3.1e4 down to a_min, stored as one phase, ended 7e-12
