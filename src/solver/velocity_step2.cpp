@@ -52,14 +52,17 @@ bool three_phase(const Problem1& q, double T, const Tolerances& tol, double s, d
   // that ends 1.2e-15 above a_max = 1e-3, before a ramp at a reduced jerk of 2.5e-7)
   // is dropped by push; its length comes off the hold, so that the phases still
   // last T (it was dropped alone, and the profile lasted 4.8e-9 s longer than its
-  // 57511.671 s: off the control period's grid, fuzz_sync).
-  if (t1 < 0) {
-    t2 += t1;
-    t1 = 0;
-  }
-  if (t3 < 0) {
-    t2 += t3;
-    t3 = 0;
+  // 57511.671 s: off the control period's grid, fuzz_sync). The hold is then T less
+  // the ramps kept, t2 + t1 + t3 = T in every caller, taken from T itself: where
+  // the start lies a rounding past the peak (a brake ending 6.6e-13 above
+  // a_max = 0.636, a_f = a_max) the reduced jerk is 1/x for an x of 2 (A T - Δv)
+  // over the square of that rounding, the negative ramp is as long as T or longer,
+  // and t2 + t1 kept ε of it: 2.4e-9 s past T = 548728.119 s, 5.96e-8 s past
+  // 65291.089 s, off the 1-ms grid (fuzz_sync 1040d9e3, 90eaab7f, c5d02a01).
+  if (t1 < 0 || t3 < 0) {
+    t1 = t1 < 0 ? 0.0 : t1;
+    t3 = t3 < 0 ? 0.0 : t3;
+    t2 = T - t1 - t3;
   }
   out.n = 0;
   out.family = Family::Velocity;
@@ -179,6 +182,21 @@ bool velocity_for_duration(const Problem1& q, double T, const Tolerances& tol, C
   velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, fastest);
   if (T < fastest.duration * (1 - 1e-12) - 1e-15) return false;
   if (T <= fastest.duration * (1 + 1e-12) + 1e-15) {
+    // The pulse, and the rest of T (up to 1e-12 T) as a hold where it changes
+    // nothing the target asks for: at v0 before the pulse when a0 = 0, else at
+    // a_f after it, when the velocity it adds stays within the tolerance. Without
+    // it the answer fell short of T by up to 1e-12 T: 9.6e-7 s at T = 1e6 s, off a
+    // 1-ms grid that calculate() had put T on (fuzz_sync cd081195, 8bcde7ad,
+    // 90eaab7f). Only a duration past the fastest pulse pays.
+    const double rest = T - fastest.duration;
+    if (rest > 0) {
+      out.n = 0;
+      out.family = Family::Velocity;
+      if (q.a0 == 0) out.push(rest, 0.0);
+      for (int i = 0; i < 3; ++i) out.push(fastest.t[i], fastest.jerk[i]);
+      if (q.a0 != 0) out.push(rest, 0.0);
+      if (valid_velocity(out, q, T, tol)) return true;
+    }
     out.n = 0;
     out.family = Family::Velocity;
     for (int i = 0; i < 3; ++i) out.push(fastest.t[i], fastest.jerk[i]);

@@ -850,6 +850,50 @@ TEST(SolverTest, VelocityDurationsLastTWhenARampRoundsToANegativeLength) {
   EXPECT_NEAR(prof.end_state().acceleration, 0.0, tolerance::kAcceleration);
 }
 
+TEST(SolverTest, VelocityDurationsLastTWhenTheStartIsARoundingPastThePeak) {
+  // Fuzzing (fuzz_sync 1040d9e3, 90eaab7f, velocity axes): a brake from a0 = -9913
+  // (or 12226) ends 6.6e-13 above a_max = 0.636, and the target holds a_f = a_max.
+  // The reduced-jerk shape's first ramp, (A - a0) x for an x over the square of that
+  // rounding, came out at least as long as T and negative; its length came off the
+  // hold as t2 + t1, which kept epsilon of it, and the profile lasted 2.4e-9 s past
+  // T = 548728.119 s (5.96e-8 s past 65291.089 s), off the 1-ms grid calculate() had
+  // put T on.
+  const AxisLimits l{331816.77458570135, -5100.4410142897987, 0.63569863462477794, -331816.77458570135,
+                     635.69863462477792};
+  const State starts[2] = {{-4693.5346597559419, 0, -9913.1277764051356},
+                           {-4693.5346597559419, 112464.56831416975, 12225.867323813965}};
+  const double durations[2] = {548728.11900000006, 65291.089};
+  for (int k = 0; k < 2; ++k) {
+    const double T = durations[k];
+    Profile prof;
+    ASSERT_EQ(solve_velocity_for_duration(starts[k], 271522.80793342862, 0.63569863462477794, l, T, prof),
+              Result::Finished)
+        << k;
+    EXPECT_NEAR(prof.duration(), T, 4 * (std::nextafter(T, 2 * T) - T)) << k;
+    EXPECT_NEAR(prof.end_state().acceleration, 0.63569863462477794, tolerance::kAcceleration) << k;
+  }
+}
+
+TEST(SolverTest, VelocityDurationsJustPastTheFastestPulseLastT) {
+  // Fuzzing (fuzz_sync cd081195, velocity axes): a duration within 1e-12 T past the
+  // fastest pulse was answered with the pulse itself, 9.6e-7 s short of T = 1e6 s
+  // (the pulse lasts 999999.99999904213 s), off the 1-ms grid. The rest of T is a
+  // hold at v0 before the pulse (a0 = 0 here: 9.9e-324), or at a_f after it.
+  const State start{0, -9.8813129168249309e-324, 0.00043226756288871542};
+  const AxisLimits l{432.26756288871542, -432.26756288871542, 0.00043226756288871542, -225.63148741135376,
+                     225.63148741135376};
+  Profile opt, prof;
+  ASSERT_EQ(solve_velocity(start, 432.26756288830137, 0.00043226756288871542, l, opt), Result::Finished);
+  const double T = 1e6;
+  ASSERT_GT(T, opt.duration());
+  ASSERT_LE(T, opt.duration() * (1 + 1e-12));
+  ASSERT_EQ(solve_velocity_for_duration(start, 432.26756288830137, 0.00043226756288871542, l, T, prof),
+            Result::Finished);
+  EXPECT_NEAR(prof.duration(), T, 4 * (std::nextafter(T, 2 * T) - T));
+  EXPECT_NEAR(prof.end_state().velocity, 432.26756288830137, tolerance::scaled(tolerance::kVelocity, 432.26756288871542));
+  EXPECT_NEAR(prof.end_state().acceleration, 0.00043226756288871542, tolerance::kAcceleration);
+}
+
 // Fuzzing (fuzz_step2): at T = 0.83 t_min the target (D = 0, p = -26375, where the
 // position tolerance is 2.6e-4) lies 1.5e-7 beyond the farthest reachable position
 // P_max(T). The slowing velocity motion's Newton search stopped within 1e-3 of the
