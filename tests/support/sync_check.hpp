@@ -342,6 +342,7 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
     constexpr int kMaxStep2Probes = 256;
     constexpr int kMaxSteps = 4096;  // jumps + probes: 70 + 256 and their interleaving, with margin
     int probes = 0;
+    bool stepped_past_refusal = false;  // beyond the range, step 2 refused a multiple the sets accept
     double k = std::ceil(Tc / dt - 1e-9);
     for (int step = 0; step < kMaxSteps && probes < kMaxStep2Probes && k * dt < T - 0.5 * dt; ++step) {
       const double c = k * dt;
@@ -367,7 +368,16 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       if (beyond) {
         ++probes;
         for (int i : synced) all = all && !(beyond_at(i, c) && !step2_finishes(i, c));
+        stepped_past_refusal = stepped_past_refusal || !all;
       }
+      // Where step 2 refuses a duration the sets accept, calculate() steps past it by
+      // 1e-9 T + 1e-12, at most 4 times, and then rounds up to the next multiple: so
+      // beyond the range, after such a refusal, T* may lie up to 5e-9 (1 + T) + dt
+      // past a common multiple, as the None check allows (1e-9 T is 400 periods of
+      // 1e-6 s at T = 4e5 s: 408597.728895 s common, T* = 408597.729298 s after
+      // refusals from 408597.728889 s on, fuzz_sync 05a81141). Time-optimality is
+      // not promised there; inside the range no multiple is skipped.
+      if (all && stepped_past_refusal && T - c <= 5e-9 * (1 + T) + dt) return v;
       if (all) {
         std::snprintf(buf, sizeof buf, "the smaller multiple %.17g is common (T* = %.17g)", c, T);
         return fail(buf);
