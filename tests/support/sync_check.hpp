@@ -387,7 +387,16 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
     return v;
   }
   const double ref = reference_common_duration(in, sets, synced);
-  if (!close(T, ref)) {
+  // Beyond the range, where some axis's step 2 refuses the scan's duration, which its
+  // set accepts, calculate() steps past it by 1e-9 T + 1e-12 at most 4 times, so T*
+  // may lie up to 5e-9 (1 + T) past it, as the None check allows (829770.9262 s
+  // against the scan's 829770.9237 s, 3.0e-9 of it, for axes at 1e10 stretched to
+  // a minimum duration: fuzz_sync 078532c4).
+  bool stepped = false;
+  if (T > ref && T - ref <= 5e-9 * (1 + ref)) {
+    for (int i : synced) stepped = stepped || (beyond_at(i, T) && !step2_finishes(i, ref));
+  }
+  if (!close(T, ref) && !stepped) {
     std::snprintf(buf, sizeof buf, "T* = %.17g, the independent scan finds %.17g", T, ref);
     return fail(buf);
   }
