@@ -249,10 +249,20 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       adopt_optimum = true;
     }
     // A set the calculation reports must be the one-axis solver's (blocked intervals included).
+    // When the calculation reports the later of the two optima (adopt_optimum, beyond
+    // the range), the reference's durations before it are not in play: calculate()
+    // asks nothing shorter than its optimum, and the reference's blocked interval
+    // ending there (within same_optimum's 1e-12 (1 + T)) is the gap between the two
+    // optima (fuzz_sync f15d945d: rest to rest over -4.87 with v_min = -5.5e-5 and
+    // v_max = 4.9e11, whose limit tolerance, 1e-12 of the larger limit, is 0.49: the
+    // set's 594.7-s optimum passes v_min by 0.016 within it, the solver without the
+    // set cruises at v_min for 88170.1 s, and the set blocks (594.7, 88170.1)).
+    int skip = 0;
+    while (adopt_optimum && skip < ref.n_blocked && ref.blocked[skip].hi <= got.t_min + 1e-12 * (1 + got.t_min)) ++skip;
     if (t.synchronization() != Synchronization::Phase && t.has_duration_set(i)) {
-      bool same = got.n_blocked == ref.n_blocked;
+      bool same = got.n_blocked == ref.n_blocked - skip;
       for (int b = 0; same && b < got.n_blocked; ++b) {
-        same = got.blocked[b].lo == ref.blocked[b].lo && got.blocked[b].hi == ref.blocked[b].hi;
+        same = got.blocked[b].lo == ref.blocked[b + skip].lo && got.blocked[b].hi == ref.blocked[b + skip].hi;
       }
       if (!same) {
         std::string text = "axis " + std::to_string(i) + ": reported duration set differs from the one-axis solver's:";
