@@ -649,6 +649,21 @@ TEST(SynchronizerTest, ALineIsNotTakenAlongADisplacementOffItByMoreThanItsAxesRo
   in.min_acceleration = amin;
   detail::LineProblem<6> lp;
   EXPECT_FALSE(detail::make_line<6>(in, lp));  // axis 1's displacement is 2.6e-3 off the velocity's direction
+  {
+    // The per-axis test still takes a line whose displacement carries the rounding
+    // of the other axes' positions through d.u (fuzz_sync af7b493e: a displacement
+    // of 3.7e-9 from p = 1e-15, off by 2.5e-17, when the other axes start near 1 to
+    // 3 and the direction comes from the target acceleration).
+    Input<4> line;
+    line.current_position << 1.0000000000000001e-15, 1.0000000000000011, 2.0000000000000009, 3.0000000000000009;
+    line.target_position << -3.7292915374501325e-09, 0.99999999627070857, 1.9999999962867432, 2.9999999962707085;
+    line.target_acceleration << 261266.29936867105, 261266.29936867105, 260142.93273136995, 261266.29936867105;
+    line.max_velocity.setConstant(260386.53820869041);
+    line.max_acceleration = line.target_acceleration;
+    line.max_jerk = line.target_acceleration;
+    detail::LineProblem<4> l4;
+    EXPECT_TRUE(detail::make_line<4>(line, l4));
+  }
   Trajectory<6> t;
   const Result r = calculate(in, t);
   ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
