@@ -12,17 +12,39 @@ namespace softmotion::detail {
 
 namespace {
 
+// The level a cruise at the limit V holds. The start's ramp to a = 0 ends at
+// v0 + a0|a0|/(2j), and the target's ramp from a = 0 begins at vf - af|af|/(2j);
+// where either lies beyond V within the limit tolerance, no motion avoids it, and
+// the cruise holds that velocity (the limit test accepts it). The pulse into a
+// cruise at V itself was a detour instead: from v0 = -1e-15, a0 = -0.0566 at a
+// jerk of 1.568 the ramp ends 2.0e-15 beyond v_min = -1.02e-3 (v_limit 5e-13), and
+// the pulse rose to a = 5.6e-8 to meet v_min, 7e-8 s longer than the ramp the
+// optimum takes; the lower extremal of step 2 began that long after t_min =
+// 0.1082 s, and step 2 refused the durations between (fuzzing). Compared
+// multiplied by j (no division on the common path, where neither lies beyond V).
+double cruise_level(const Problem1& q, double V, double v_limit) noexcept {
+  const double s = V == q.v_max ? 1.0 : -1.0;
+  const double start = s * (q.j * (q.v0 - V) + 0.5 * q.a0 * std::fabs(q.a0));
+  const double target = s * (q.j * (q.vf - V) - 0.5 * q.af * std::fabs(q.af));
+  const double beyond = start > target ? start : target;  // j times the excess over V
+  if (!(beyond > 0) || beyond > q.j * v_limit) return V;
+  return V + s * (beyond / q.j);
+}
+
 // The pulses' displacements are needed only for the cruise time of step 1.
-bool make_cruise(Candidate& c, const Problem1& q, double V, Pulse& p1, Pulse& p2, bool displacements) noexcept {
+// Returns the level held.
+double make_cruise(Candidate& c, const Problem1& q, double V, double v_limit, Pulse& p1, Pulse& p2,
+                   bool displacements) noexcept {
+  c.family = V == q.v_max ? Family::CruiseMax : Family::CruiseMin;
+  V = cruise_level(q, V, v_limit);
   auto pulse = displacements ? velocity_pulse : velocity_pulse_shape;
   pulse(q.a0, q.v0, 0.0, V, q.a_max, q.a_min, q.j, p1);
   pulse(0.0, V, q.af, q.vf, q.a_max, q.a_min, q.j, p2);
   c.n = 0;
-  c.family = V == q.v_max ? Family::CruiseMax : Family::CruiseMin;
   for (int i = 0; i < 3; ++i) c.push(p1.t[i], p1.jerk[i]);
   c.push(0.0, 0.0);
   for (int i = 0; i < 3; ++i) c.push(p2.t[i], p2.jerk[i]);
-  return true;
+  return V;
 }
 
 }  // namespace
@@ -31,8 +53,8 @@ void cruise_position_candidate(const Problem1& q, double V, const Tolerances& to
   if (V == 0.0) return;  // a cruise at rest covers no distance; the no-cruise families hold t4 = 0
   Candidate c;
   Pulse p1, p2;
-  make_cruise(c, q, V, p1, p2, true);
-  c.t[3] = (q.D - p1.displacement - p2.displacement) / V;
+  const double level = make_cruise(c, q, V, tol.v_limit, p1, p2, true);
+  c.t[3] = (q.D - p1.displacement - p2.displacement) / level;
   if (is_valid(c, q, tol)) out.add(c);
 }
 
@@ -41,7 +63,7 @@ void cruise_duration_candidates(const Problem1& q, double T, const Tolerances& t
   for (double V : levels) {
     Candidate c;
     Pulse p1, p2;
-    make_cruise(c, q, V, p1, p2, false);
+    make_cruise(c, q, V, tol.v_limit, p1, p2, false);
     c.t[3] = T - p1.duration - p2.duration;
     if (!check_limits_and_integrate(c, q, tol)) continue;
     if (std::fabs(c.end_v - q.vf) > tol.v || std::fabs(c.end_a - q.af) > tol.a) continue;

@@ -645,6 +645,23 @@ TEST(SolverTest, ATargetOnTheLimitExcessKeepsItsLowerExtremal) {
   for (double T : {3.65, 3.68, 3.6964363761103214, 4.0, 20.0}) EXPECT_TRUE(StepTwoAnswersInsideTheSet({p, T})) << T;
 }
 
+// Fuzzing (fuzz_step2 crash-f9b9d9de…): from v0 = -1e-15, a0 = -0.0566 at a jerk of
+// 1.568 the ramp to a = 0 ends 2.0e-15 beyond v_min = -1.02e-3 (within the limit
+// tolerance), so every motion passes there; the pulse into the cruise at v_min met
+// v_min exactly by a detour 7e-8 s longer than the ramp, and step 2 had no lower
+// extremal from t_min = 0.10820022154539138 s until then: T = t_min + 5.3e-9 s was
+// refused. The cruise now holds the velocity the ramp reaches (cruise_level).
+TEST(SolverTest, ACruiseHoldsTheVelocityBeyondItsLimitThatTheStartCannotAvoid) {
+  const AxisProblem p{{0, -1.0000000000000001e-15, -0.056550654357932925},
+                      {-2.4520547922460664e-05, 0.0010197988883431991, 0},
+                      {0.0010197988883431991, -0.0010197988883431991, 0.10000000000000001, -0.10000000000000001,
+                       1.5679446922632003}};
+  for (double T : {0.10820022688531328, 0.10820022154539138 + 1e-9, 0.10820022154539138 + 3e-8,
+                   0.10820022154539138 + 6e-8, 0.1083, 0.2}) {
+    EXPECT_TRUE(StepTwoAnswersInsideTheSet({p, T})) << T;
+  }
+}
+
 // Fuzzing (fuzz_step2, 5 findings): after a brake the velocity pulse into the cruise
 // at a limit insisted on meeting that limit exactly although its direct ramp lands
 // within rounding beyond it: a brake of 0.414 s leaves (v, a) = (-0.5, -1) at jerk 1,
