@@ -493,9 +493,17 @@ void acc0_acc1_fixed(const Problem1& q, double T, const Tolerances& tol, bool mi
   // t2 + t4 = S (duration), A t2 + a_min t4 = R (velocity): a 2x2 linear system.
   const double S = T - (2 * A - q.a0 - 2 * An + q.af) / j;
   const double R = q.vf - q.v0 - (2 * sq(A) - sq(q.a0) - 2 * sq(An) + sq(q.af)) / (2 * j);
-  const double t2 = (R - An * S) / (A - An);
+  // Each hold from its own formula, not t4 = S - t2: where one hold is long and the
+  // other short, the difference keeps the rounding of the long one (an ulp of 128 s),
+  // and the short hold's acceleration turns it into the end velocity. From
+  // a0 = a_max = 9655 to v_f = v_max = 124.2, a hold at a_min = -1.459 for 128.35 s
+  // and one at a_max for 3.2e-3 s ended 1.1e-10 beyond the target velocity, which
+  // lies on the limit, so past the limit tolerance (6.4e-11): the lower extremal was
+  // refused just after t_min = 128.414 s, and step 2 with it (fuzzing). Now the end
+  // velocity carries the rounding of R and A·S alone (1e-13 there).
+  const double t2 = (R - An * S) / (A - An), t4 = (A * S - R) / (A - An);
   Candidate cand;
-  make_acc0_acc1(cand, q, t2, S - t2);
+  make_acc0_acc1(cand, q, t2, t4);
   if (has_negative_duration(cand) || certainly_outside_limits(q, tol, A, t2, An)) return;
   emit(cand, q, tol, mirrored, T, out);
 }

@@ -662,6 +662,23 @@ TEST(SolverTest, ACruiseHoldsTheVelocityBeyondItsLimitThatTheStartCannotAvoid) {
   }
 }
 
+// Fuzzing (fuzz_step2 crash-fea81a68…): from a0 = a_max = 9655 to v_f = v_max = 124.2,
+// the lower extremal holds a_min = -1.459 for 128.35 s and a_max for 3.2e-3 s; with
+// the short hold taken as the duration left over by the long one (t4 = S - t2) its
+// rounding, times a_max, ended the velocity 1.1e-10 beyond the target on the limit,
+// past the limit tolerance (6.4e-11), and step 2 refused T = t_min + 6.7e-5 s
+// (t_min = 128.41432980005624 s). Each hold now has its own formula.
+TEST(SolverTest, ALongAndAShortHoldEndOnAVelocityLimitTarget) {
+  const AxisProblem p{{0, 0, 9655.4272543380121},
+                      {-1.9762625833649862e-323, 124.19887072831304, 0},
+                      {124.19887072831304, -124.19887072831304, 9655.4272543380121, -1.4590326260075215,
+                       497896.33951220295}};
+  for (double T : {128.41439682871794, 128.41432980005624 * (1 + 1e-9), 128.41432980005624 * (1 + 1e-6), 128.5,
+                   130.0}) {
+    EXPECT_TRUE(StepTwoAnswersInsideTheSet({p, T})) << T;
+  }
+}
+
 // Fuzzing (fuzz_step2, 5 findings): after a brake the velocity pulse into the cruise
 // at a limit insisted on meeting that limit exactly although its direct ramp lands
 // within rounding beyond it: a brake of 0.414 s leaves (v, a) = (-0.5, -1) at jerk 1,
