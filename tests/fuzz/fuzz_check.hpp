@@ -21,6 +21,7 @@
 #include "softmotion/core/tolerance.hpp"
 #include "softmotion/profile/duration_set.hpp"
 #include "softmotion/profile/profile.hpp"
+#include "softmotion/solver/solver.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference.hpp"
 
@@ -331,6 +332,46 @@ inline bool optimum_within_position_tolerance(const Profile& opt, const AxisProb
   const double tol_p = tolerance::scaled(tolerance::kPosition, pscale);
   const PositionExtrema x = opt.position_extrema();
   return x.max_position - p.current.position <= tol_p && p.current.position - x.min_position <= tol_p;
+}
+
+/// A step-2 answer `prof` of duration T below t_min is explained by the end
+/// tolerances when the exact duration set of a target within them contains T (up to
+/// the 1e-6-relative band of fuzz_step2): of the end state the profile reaches (its
+/// own p, v, a; the reference checker holds it to the real target's tolerances), or
+/// of the target position moved by (1 - 1e-6)·tol_p either way, tol_p =
+/// kPosition·max(1, |p0|, |pf|) as in optimum_within_position_tolerance. Each is the
+/// library's step 1 (checked by fuzz_step1) saying that an exact motion of duration
+/// T to a target the tolerances accept exists, so the set of the real target, exact
+/// by construction, is conservative there, not wrong. t_min is not continuous in the
+/// target where the motion has to turn back, and the velocity tolerance can exceed
+/// the start velocity. Fuzzing: v0 = v_min = -1254, a0 = a_max = 1187, jerk 9.2e8,
+/// D = -662.35 lies about 1e-13 short of where the start stops; its exact optimum,
+/// 1.0563489 s, overshoots by 2.6e-5 in velocity and turns back at a_min = -3.5 for
+/// 7.4e-6 s, covering 9.5e-14, while a target 1e-12 farther is reached in
+/// 1.0563415 s. Step 2 finished 1.0564e-6 s before t_min, 8.5e-11 from D (tol_p =
+/// 6.6e-6), beyond the 1e-6 band (1.0563e-6 s) that was argued from the position
+/// tolerance over the end velocity; the set for D - tol_p contains it (and not the
+/// set of its end state itself: at that kink the 1e-13 rounding of its end position
+/// decides). And v0 = 1e-6 at j = 0.0066 with v_max = 1000, so tol_v = 1e-5 above the
+/// start velocity: a coast at v0 ends within the tolerances of (D = 1.23e-8, v = 0)
+/// from 2.3e-3 to 2.2e-2 s, against the exact t_min = 0.0245 s; step 2 finished at
+/// 0.0124 s, and the set of its end state (p = 1.2427e-8, v = 1e-6) begins at
+/// 0.01206 s. Called only where the check would otherwise report.
+inline bool tolerance_admits_earlier(const AxisProblem& p, const Profile& prof, double T) {
+  const double pscale = std::fmax(std::fabs(p.current.position), std::fabs(p.target.position));
+  const double shift = (1 - 1e-6) * tolerance::scaled(tolerance::kPosition, pscale);
+  AxisProblem targets[3] = {p, p, p};
+  targets[0].target = prof.end_state();
+  targets[1].target.position -= shift;
+  targets[2].target.position += shift;
+  for (const AxisProblem& q : targets) {
+    if (!validate(q).ok()) continue;
+    Profile opt;
+    DurationSet ds;
+    if (solve_min_time(q, opt, &ds) != Result::Finished) continue;
+    if (ds.contains(T) || distance_to_edge(ds, T) <= 1e-6 * (T > 1 ? T : 1)) return true;
+  }
+  return false;
 }
 
 /// Within this distance of an edge, contains(T) and step 2 may disagree by rounding

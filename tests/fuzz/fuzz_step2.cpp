@@ -90,8 +90,11 @@ void check(Bytes& b, const Options& o, const AxisProblem& p0, bool velocity) {
     // is the contract there, and the synchronisation answers a refusal with a code.
     const bool in_range = in_supported_range(p, T);
     // (Finished below t_min is not held against the set when the exact optimum
-    // never leaves the position tolerance: optimum_within_position_tolerance.)
-    const bool early_ok = !velocity && T < ds.t_min && r == Result::Finished && optimum_within_position_tolerance(opt, p);
+    // never leaves the position tolerance, optimum_within_position_tolerance, nor
+    // when the exact set of a target within the end tolerances contains T,
+    // tolerance_admits_earlier: t_min is exact for the target itself.)
+    const bool early_ok = !velocity && T < ds.t_min && r == Result::Finished &&
+                          (optimum_within_position_tolerance(opt, p) || tolerance_admits_earlier(p, prof, T));
     const bool must_agree =
         in_range && !early_ok && (ds.contains(T) ? d > edge_band(T) : d > 1e-6 * (T > 1 ? T : 1));
     if (must_agree && ds.contains(T) != (r == Result::Finished)) {
