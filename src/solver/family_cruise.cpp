@@ -116,8 +116,16 @@ Types optimal_type(const Problem1& q, const Tolerances& tol) noexcept {
   // reached in 0.3221 s by a UDU candidate ending 1e-15 off v_f, where the type 2
   // optimum takes 21.08 s and the duration set's search over both types found the
   // former).
+  // And within the position tolerance of d_c: a type 1 candidate, whose end lies
+  // at or beyond d_c (P_max(T) >= d_c from the pulse's duration on), is valid for
+  // any D up to tol.p short of it, and may be far shorter than the exact type 2
+  // optimum when that needs a long detour (fuzz_sync cda088d0: a start at a0 =
+  // sqrt(2 j v_max) reaches v_max at a = 0, 3.8e-15 beyond it; D 2.3e-11 =
+  // 1.007e-3 tol.p short of d_c; the type 1 profile, the pulse, ends 1e-11 from D
+  // after 0.1230 s, the type 2 optimum dips to v = 1.9 and takes 0.3716 s, and
+  // the duration set's search over both types found the former).
   const double vs = q.v_max > -q.v_min ? q.v_max : -q.v_min;
-  double band = 1e-3 * tol.p;
+  double band = (1 + 1e-3) * tol.p;
   if (q.j * p.t[0] * p.t[0] <= tol.v) band += 2 * vs * p.t[0];
   if (q.j * p.t[2] * p.t[2] <= tol.v) band += 2 * vs * p.t[2];
   if (q.D > p.displacement + band) return Types::Type1;

@@ -362,6 +362,25 @@ void expect_same_optimum_with_the_duration_set(const AxisProblem& p) {
   EXPECT_TRUE(ProfileIsValid(with_set, p));
 }
 
+// Fuzzing (fuzz_sync crash-cda088d0…, axis 1): a start at a0 = sqrt(2 j v_max), whose
+// ramp to a = 0 ends on v_max (3.8e-15 beyond it), to v_f = 16.28 over a D 2.3e-11
+// (1.007e-3 of the position tolerance) short of the critical length. The type 1
+// profile (the velocity pulse, 0.12299562505116973 s) ends within 1e-11 of D; the
+// type 2 optimum must dip to v = 1.9 and takes 0.3716 s. The duration set's search
+// over both types found the former, the critical length's type selection (a band
+// of 1e-3 tol_p) only the latter: both types are searched within tol_p of d_c.
+TEST(SolverTest, ATargetWithinThePositionToleranceOfTheCriticalLengthTakesTheShorterType) {
+  const AxisProblem p{{0.55686274509803924, 5.7735026918962573e-16, 462.48102002617958},
+                      {2.3058390705376777, 16.284197971196871, 0},
+                      {18.773593351084298, -18.773593351084298, 3442.3663548154759, -3442.3663548154759,
+                       5696.5304905813891}};
+  expect_same_optimum_with_the_duration_set(p);
+  Profile alone;
+  ASSERT_EQ(solve_min_time(p, alone), Result::Finished);
+  EXPECT_NEAR(alone.duration(), 0.12299562505116973, 1e-12);
+  EXPECT_TRUE(ProfileIsValid(alone, p));
+}
+
 TEST(SolverTest, EnumerationFindsARootFarFromItsSearchIntervalsMidpoint) {
   // a_max = 1e-3 against a_min = -5.4e5: the acc0 root a_Q = -2.5e-3 lies 1e8 times
   // nearer zero than the search interval's midpoint, where Newton's 64 steps ended
