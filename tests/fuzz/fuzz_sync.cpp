@@ -346,7 +346,8 @@ bool lasts_beyond_range(const Input<N>& in) {
       double next = c;
       for (int i : synced) {
         const DurationSet& s = sets[static_cast<std::size_t>(i)];
-        if (!detail::accepts(s, s.t_min, c)) next = std::fmax(next, s.next_feasible(c));
+        // (With the discrete band, as the checker's scan: sync_check.hpp.)
+        if (!detail::accepts(s, s.t_min, c, dt)) next = std::fmax(next, s.next_feasible(c));
       }
       if (next == c) break;
       c = std::fmax(c + dt, detail::next_multiple(next, dt));

@@ -360,7 +360,16 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       double next = c;
       for (int i : synced) {
         const DurationSet& s = sets[static_cast<std::size_t>(i)];
-        if (!detail::accepts(s, s.t_min, c)) {
+        // A multiple is common when every set contains it or it lies within
+        // lasting_band(c, dt) = min(1e-9 max(1, c), 1e-7 dt) of the axis's optimum,
+        // which calculate() then keeps for it. A multiple farther from the optimum
+        // needs step 2, i.e. the set: the kept optimum would sit that far off the
+        // grid, and past 1e-6 periods the grid test above refuses it anyway (1e-9 c
+        // is 1e-6 periods of 1 ms at c = 1 s and grows with c). The continuous band
+        // (1e-9 c) counted as common 0.5 s, 1.0000003e-6 periods of 1 ms past an
+        // optimum of 0.499999999 s whose set is blocked up to 4.500000003 s, which
+        // no profile on the grid serves (fuzz_sync 80d0f0e1).
+        if (!detail::accepts(s, s.t_min, c, dt)) {
           all = false;
           next = std::max(next, s.next_feasible(c));
         }

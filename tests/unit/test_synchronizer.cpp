@@ -545,6 +545,52 @@ TEST(SynchronizerTest, ARefusalBeyondTheSupportedDurationNamesTheDuration) {
   EXPECT_NE(describe(d).find("duration = "), std::string::npos) << describe(d);
 }
 
+// Fuzzing (fuzz_sync crash-80d0f0e1…): seven collinear axes whose line holds a_max =
+// 100 from v = 1e-7 to (v_f, a_f) = (50, a_max): the optimum lasts 0.499999999 s and
+// the line's set is blocked from there to 4.500000003 s (any longer motion must give
+// up acceleration early and overshoots D). With a period of 1 ms the multiple 0.5 s,
+// 1e-9 s past the optimum, was accepted as within rounding of it (1e-9 relative),
+// but an optimum is kept for T only within 1e-7 periods (1e-10 s): step 2 was asked
+// for 0.5 s and refused it, and calculate() answered ErrorNoSolution. accepts() now
+// takes the same band, and the first common multiple is 4.501 s.
+TEST(SynchronizerTest, ADiscreteDurationPastTheOptimumByMoreThanItsBandIsNotTheOptimum) {
+  Input<7> in;
+  in.synchronization = Synchronization::Phase;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 0.001;
+  in.current_position << 95390.941134677676, 95391.941134677676, 95392.941134677676, 95393.941134677676,
+      95394.941134677676, 95395.941134677676, 95396.941134677676;
+  in.current_velocity << -3.9041793539085712e-08, -3.9366848166720531e-08, -3.9366848166720531e-08,
+      -3.9366848166720531e-08, 2.8919074648404905e-08, 3.7953004365990321e-08, -3.9366848166720531e-08;
+  in.current_acceleration << -39.04179353908571, -39.36684816672053, -39.36684816672053, -39.36684816672053,
+      28.919074648404901, 37.953004365990317, -39.36684816672053;
+  in.target_position << 95386.060910485292, 95387.020278656841, 95388.020278656841, 95389.020278656841,
+      95398.556019008727, 95400.685260223428, 95392.020278656841;
+  in.target_velocity << -19.520896769542855, -19.683424083360265, -19.683424083360265, -19.683424083360265,
+      14.459537324202451, 18.976502182995159, -19.683424083360265;
+  in.target_acceleration = in.current_acceleration;
+  in.max_velocity << 39.04179353908571, 39.36684816672053, 39.36684816672053, 39.36684816672053,
+      28.919074648404901, 37.953004365990317, 39.36684816672053;
+  in.max_acceleration << 203787.1610944522, 205483.85465695462, 205483.85465695462, 205483.85465695462,
+      28.919074648404901, 37.953004365990317, 205483.85465695462;
+  in.max_jerk = in.max_velocity;
+  in.min_velocity = -in.max_velocity;
+  Vector<7> min_acceleration = -in.max_velocity;
+  min_acceleration[4] = -150949.42086041754;
+  min_acceleration[5] = -198103.98840943314;
+  in.min_acceleration = min_acceleration;
+  Trajectory<7> t;
+  ASSERT_EQ(calculate(in, t), Result::Finished);
+  EXPECT_EQ(t.synchronization(), Synchronization::Phase);
+  EXPECT_NEAR(t.duration(), 4.501, 1e-9);
+  const DurationSet& line = t.duration_set(0);
+  for (int k = 500; k < 4501; k += 100) EXPECT_FALSE(line.contains(k * 1e-3)) << k;
+  for (int i = 0; i < 7; ++i) {
+    EXPECT_NEAR(t.profile(i).duration(), t.duration(), 1e-12) << "axis " << i;
+    EXPECT_TRUE(testing::ProfileIsValid(t.profile(i), detail::axis_problem(in, i))) << "axis " << i;
+  }
+}
+
 TEST(SynchronizerTest, ATargetAtRestIsWaitedAtJustPastItsOptimum) {
   // Fuzzing (fuzz_sync crash-3bed17b0…): axis 0 stops from v = -1 at a target a
   // rounding (1.4e-13) short of its minimal stopping position; its optimum within

@@ -43,9 +43,25 @@ bool synchronised(const Input<N>& in, int i) noexcept {
   }
 }
 
-/// Axis accepts duration T: inside its set, or within rounding of its own optimum.
-inline bool accepts(const DurationSet& s, double t_opt, double T) noexcept {
-  return s.contains(T) || std::fabs(T - t_opt) <= 1e-9 * (T > 1 ? T : 1);
+/// How far a profile's duration d may lie from T for the profile to be taken as
+/// lasting T: 1e-9 relative, but with durations discrete (`period` > 0) never more
+/// than 1e-7 of a control period: at T = 1567 s and a period of 1e-6 s, 1e-9 T is
+/// 1.5 periods, and an optimum kept for T left the trajectory off the grid
+/// (fuzzing). `period` 0: continuous durations.
+inline double lasting_band(double T, double period) noexcept {
+  const double rel = 1e-9 * (T > 1 ? T : 1);
+  return period > 0 && 1e-7 * period < rel ? 1e-7 * period : rel;
+}
+
+/// Axis accepts duration T: inside its set, or within rounding of its own optimum
+/// (which then serves for T: lasting_band, the same band calculate() keeps an
+/// optimum within). With a period the band is the discrete one: a multiple 1e-9 s
+/// past an optimum of 0.499999999 s is 1e-6 periods of 1 ms past it, beyond the
+/// 1e-7 periods within which the optimum is kept, so only step 2 could serve it,
+/// and the set, blocked from the optimum on, said it cannot; accepted on the wider
+/// band, calculate() answered ErrorNoSolution (fuzz_sync 80d0f0e1).
+inline bool accepts(const DurationSet& s, double t_opt, double T, double period = 0) noexcept {
+  return s.contains(T) || std::fabs(T - t_opt) <= lasting_band(T, period);
 }
 
 /// Conservative per-axis form of norm limits (used when the motion is not a line):
@@ -262,15 +278,9 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
     if (traj.axes() != n) traj.resize(n);
   }
   const bool discrete = in.duration_discretization == DurationDiscretization::Discrete;
-  // A profile of duration d is taken as lasting T within 1e-9 relative, but never
-  // within more than 1e-7 of a control period when durations are discrete: at
-  // T = 1567 s and a period of 1e-6 s, 1e-9 T is 1.5 periods, and an optimum kept
-  // for T left the trajectory off the grid (fuzzing).
-  auto lasts = [&](double d, double T) noexcept {
-    const double rel = 1e-9 * (T > 1 ? T : 1);
-    const double tol = discrete && 1e-7 * in.control_period < rel ? 1e-7 * in.control_period : rel;
-    return std::fabs(T - d) <= tol;
-  };
+  const double period = discrete ? in.control_period : 0.0;  // for lasting_band: 0 when continuous
+  // A profile of duration d is taken as lasting T within lasting_band.
+  auto lasts = [&](double d, double T) noexcept { return std::fabs(T - d) <= detail::lasting_band(T, period); };
 
   // Phase synchronisation: one motion along the line.
   bool norm_per_axis = false;
@@ -286,7 +296,7 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
       double T = std::fmax(line.duration(), in.minimum_duration);
       for (int it = 0; it < 16; ++it) {
         if (discrete) T = detail::next_multiple(T, in.control_period);
-        if (detail::accepts(set, line.duration(), T)) break;
+        if (detail::accepts(set, line.duration(), T, period)) break;
         T = set.next_feasible(T);
       }
       if (!std::isfinite(T)) return fail(Result::ErrorNoCommonDuration, Field::MinimumDuration, -1, T);
@@ -298,7 +308,7 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
       if (T > tolerance::kMaxDuration && !lasts(line.duration(), T)) {
         return fail(Result::ErrorNoCommonDuration, Field::Duration, -1, T);
       }
-      if (!detail::accepts(set, line.duration(), T) ||
+      if (!detail::accepts(set, line.duration(), T, period) ||
           (!lasts(line.duration(), T) &&
            solve_for_duration(lp.line, T, line) != Result::Finished)) {
         return no_solution(Field::None, -1, T);
@@ -470,7 +480,7 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
       for (int i = 0; i < n && std::isfinite(T); ++i) {
         if (!detail::synchronised(in, i)) continue;
         const DurationSet& set = Access::set(traj, i);
-        if (!detail::accepts(set, Access::min_durations(traj)[i], T)) {
+        if (!detail::accepts(set, Access::min_durations(traj)[i], T, period)) {
           T = set.next_feasible(T);
           all = false;
         }
