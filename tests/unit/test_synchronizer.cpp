@@ -591,6 +591,57 @@ TEST(SynchronizerTest, ADiscreteDurationPastTheOptimumByMoreThanItsBandIsNotTheO
   }
 }
 
+// Fuzzing (fuzz_sync crash-0c402719…, crash-5ca2eac4…): forward-only axes whose start
+// v = 0 (or -3.9e-16), a = -0.062 (-0.17) brakes to v = 0, a = +0.062 (+0.17), within
+// tol_a = 0.1 (100) of the resting target (a_max = 1e9, a_min = -1e12 scale it), and
+// whose optimum is that brake alone. Its state drifts off the target after 1.7e-6 s (4.1e-5 s), and
+// the next motion comes back only 1.9e-5 s (5.5e-4 s) later: the one-axis set blocks
+// that stretch, but calculate() reported [t_opt, inf) as known, taking a lasting
+// optimum for one that moves to a target at rest.
+TEST(SynchronizerTest, ABrakeThatEndsAtARestingTargetWithinTheTolerancesDoesNotMakeItsSetKnown) {
+  const AxisProblem cases[] = {
+      {{-999999999997, 0, -0.062066661140918786},
+       {-999999999997, 0, 0},
+       {10.417451842451396, 0, 1000000000, -9647.2887981964323, 7111.4304921764769}},
+      {{0, -3.9286957254014916e-16, -0.17153356342665327},
+       {-2.7441622633963064e-10, 0, 0},
+       {703.16755479464689, 0, 703.16755479464689, -1000000000000, 703.16755479464689}},
+  };
+  for (const AxisProblem& p : cases) {
+    Profile own;
+    DurationSet ref;
+    ASSERT_EQ(solve_min_time(p, own, &ref), Result::Finished);
+    ASSERT_EQ(ref.n_blocked, 1);
+    for (const bool discrete : {false, true}) {  // the lone-axis lane, the general path
+      Input<1> in;
+      in.current_position << p.current.position;
+      in.current_velocity << p.current.velocity;
+      in.current_acceleration << p.current.acceleration;
+      in.target_position << p.target.position;
+      in.max_velocity << p.limits.max_velocity;
+      in.max_acceleration << p.limits.max_acceleration;
+      in.max_jerk << p.limits.max_jerk;
+      in.min_velocity = Vector<1>(p.limits.min_velocity);
+      in.min_acceleration = Vector<1>(p.limits.min_acceleration);
+      if (discrete) {
+        in.duration_discretization = DurationDiscretization::Discrete;
+        in.control_period = 1e6;
+      }
+      Trajectory<1> t;
+      ASSERT_EQ(calculate(in, t), Result::Finished) << discrete;
+      if (t.has_duration_set(0)) {
+        const DurationSet& got = t.duration_set(0);
+        EXPECT_EQ(got.n_blocked, ref.n_blocked) << discrete;
+        if (got.n_blocked == ref.n_blocked) {
+          EXPECT_EQ(got.blocked[0].lo, ref.blocked[0].lo) << discrete;
+          EXPECT_EQ(got.blocked[0].hi, ref.blocked[0].hi) << discrete;
+        }
+      }
+      EXPECT_TRUE(testing::ProfileIsValid(t.profile(0), p)) << discrete;
+    }
+  }
+}
+
 TEST(SynchronizerTest, ATargetAtRestIsWaitedAtJustPastItsOptimum) {
   // Fuzzing (fuzz_sync crash-3bed17b0…): axis 0 stops from v = -1 at a target a
   // rounding (1.4e-13) short of its minimal stopping position; its optimum within

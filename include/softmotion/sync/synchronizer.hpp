@@ -84,7 +84,7 @@ inline double next_multiple(double T, double dt) noexcept {
   return (k > 0 ? k : 0.0) * dt;
 }
 
-/// Whether the duration set of a motion from its optimum `t_opt` on is [t_opt, inf)
+/// Whether the duration set of a motion is [T, inf) from its optimum `optimum` (of T) on
 /// without computing it: true when the motion starts at rest (it can wait there
 /// first), or ends at rest after an optimum that moves (it can wait at the target).
 /// Not for an optimum of zero length that ends at rest only within the tolerances
@@ -94,11 +94,19 @@ inline double next_multiple(double T, double dt) noexcept {
 /// one-axis set's blocked interval (fill_duration_set), which calculate() had
 /// replaced by [0, inf) and then refused with ErrorNoSolution the common duration
 /// it had chosen inside it (fuzz_sync).
-inline bool resting_set_is_known(const AxisProblem& ap, double t_opt) noexcept {
+/// "Moves" means after the brake pre-profile: `optimum` has a phase past it. A
+/// brake that ends within the tolerances of a resting target is that hold too,
+/// though it lasts: a forward-only axis at v = -3.9e-16, a = -0.17 brakes for
+/// 4.9e-4 s to v = 0, a = +0.17, within tol_a = 100 of a_f = 0 (a_min = -1e12),
+/// and that state drifts off the target after 4.1e-5 s, the next motion taking
+/// 1.08e-3 s; the set blocks (5.29e-4, 1.08e-3), which the test on the duration
+/// alone (t_opt > 0) replaced by [t_opt, inf) (fuzz_sync 0c402719, 5ca2eac4).
+inline bool resting_set_is_known(const AxisProblem& ap, const Profile& optimum) noexcept {
   // With & and |, not && and ||: whether a start is at rest varies from problem to
   // problem, and the short-circuit branches were mispredicted.
   return ((ap.current.velocity == 0) & (ap.current.acceleration == 0)) |
-         ((ap.target.velocity == 0) & (ap.target.acceleration == 0) & (t_opt > 0));
+         ((ap.target.velocity == 0) & (ap.target.acceleration == 0) &
+          (optimum.phase_count() > optimum.brake_phase_count()));
 }
 
 /// The nine vectors of an input that always have one entry per axis (validate()
@@ -148,7 +156,7 @@ bool lone_axis_lane(const Input<N>& in, Trajectory<N>& traj) noexcept {
   // (Not a moving start already at its resting target within the tolerances: its
   // optimum, lasting 0, holds the start state, which drifts off the target, so its
   // set is blocked from the hold's end on: resting_set_is_known.)
-  const bool at_rest = resting_set_is_known(ap, T);
+  const bool at_rest = resting_set_is_known(ap, prof);
   Access::set(traj, 0) = DurationSet{T, 0, {}};
   Access::set_known(traj, 0, at_rest);
   Access::min_durations(traj)[0] = T;
@@ -399,7 +407,7 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
     const Result r = solve_optimal(i, ap, prof, want);
     if (r != Result::Finished) return fail(r, Field::TargetPosition, i, ap.target.position);
     if (!want) set = DurationSet{prof.duration(), 0, {}};
-    const bool at_rest = may_rest && resting_set_is_known(ap, prof.duration());
+    const bool at_rest = may_rest && resting_set_is_known(ap, prof);
     Access::set_known(traj, i, want != nullptr || at_rest);
     if (all_sets && may_rest && !at_rest) {  // DurationSets::All: the hold's set, blocked interval included
       const Result rs = ensure_set(i);
