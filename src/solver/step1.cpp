@@ -136,7 +136,17 @@ int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* 
         // takes 5.7e-9 s, the hold lasts 0.077 s within the position tolerance 9.8e-5,
         // and the set blocked everything from 5.7e-9 s to the next extremal, 6.75 s).
         const double e = hold_end(pr, after_next);
-        if (e > next && e < after_next) hold_past = e;
+        if (e > next && e < after_next) {
+          hold_past = e;
+        } else if (e == after_next) {
+          // It outlasts that gap too, and ends further on (fuzz_step2 300b0493: v0 = v_max
+          // = 0.1135 at p = -4.5e5, D = 1.29e-3 against tol_p = 4.5e-3 on a forward-only
+          // axis: the extremals end at 0.011410 and 0.011440 s, the hold at 0.0514 s, and
+          // the set blocked everything after 0.011440 s that step 2 held through). Rare:
+          // a held start whose hold outlasts two extremals.
+          const double far = hold_end(pr, tolerance::kMaxDuration);
+          if (far > after_next && far < tolerance::kMaxDuration) hold_past = far;
+        }
       }
       if (h > 0 && h < next) {
         at[n++] = h;
@@ -157,7 +167,11 @@ int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* 
       }
     }
     if (i == 1 && first_exact > at[n - 1]) at[n - 1] = first_exact;
-    if (i == 1 && hold_past > 0) at[n++] = hold_past;
+  }
+  if (hold_past > 0) {  // in order among the extremals' durations (a duplicate is harmless)
+    int k = n++;
+    for (; k > 0 && at[k - 1] > hold_past; --k) at[k] = at[k - 1];
+    at[k] = hold_past;
   }
   return n;
 }

@@ -885,6 +885,27 @@ TEST(SolverTest, AHeldStartHoldsPastTheExactDriftOntoItsTarget) {
   }
 }
 
+// Fuzzing (fuzz_step2 crash-300b0493…): a forward-only axis at p = -4.5e5 a ulp above
+// v_max = 0.1135 at a0 = a_max, its target D = 1.29e-3 ahead at v_max. The position
+// tolerance (4.5e-3) exceeds D, so after the 2.5e-10-s brake the start is held at
+// v_max until its drift leaves the tolerance, at 0.0514 s, past both extremals (the
+// exact cruise, 0.011410 s, and the deepest dip, 0.011440 s). The set blocked
+// everything after 0.011440 s, while step 2 holds through T = 0.011958 s. The hold's
+// end is now a breakpoint wherever it falls.
+TEST(SolverTest, AHeldStartHoldsPastEveryExtremal) {
+  const AxisProblem p{{-453949.67113221582, 0.11347546231212484, 0.10554504700218273},
+                      {-453949.66983747057, 0.11347546231212483, 1.0000000000000001e-15},
+                      {0.11347546231212483, 0, 0.10554504700218273, -0.10554504700218273, 1000000000}};
+  DurationSet ds;
+  ASSERT_TRUE(OneBlockedStretch(p, ds));
+  EXPECT_TRUE(ds.contains(0.011957716720408428));
+  const double lo = ds.blocked[0].lo;
+  EXPECT_GT(lo, 0.05);
+  for (double T : {0.011440347516052751, 0.011957716720408428, 0.03, lo * (1 - 1e-6), lo * (1 + 1e-6), 2 * lo}) {
+    ExpectStepTwoAgreesWithTheSet(p, ds, T);
+  }
+}
+
 // Fuzzing (fuzz_sync crash-262b5b0d…, axis 3, beyond the supported range): the
 // brake from a = -29.7 ends at a = 0.0010000000000012221, 1.2e-15 above a_max =
 // 1e-3; the reduced-jerk shape at T = 57511.671 s then starts with a ramp of
