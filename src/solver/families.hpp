@@ -30,6 +30,18 @@ void velocity_pulse(double a_s, double v_s, double a_e, double v_e, double a_max
 void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double a_max, double a_min, double j,
                           Pulse& out) noexcept;
 
+/// A fixed-duration pulse - cruise - pulse (phases 0-2, 3, 4-6) whose cruise time
+/// T - T1 - T2 came out negative, within kNegativeDurationTolerance of the phases:
+/// the pulses overlap by that much. Clamped to zero, the cruise made the profile last
+/// T + |t_c| (fuzz_sync: 7.7e-8 s at T = 4.1e5 s, off the 1e-6-s grid of a discrete
+/// synchronisation). Where the two ramps about the cruise are of opposite jerk, the
+/// overlap comes off both, |t_c|/2 each: their meeting point moves from a = 0 to
+/// a = -j|t_c|/2 beside it, the profile lasts T, the position reached is the
+/// v_c t_c the cruise's formula counted, and the velocity changes by j t_c²/4
+/// (second order; is_valid judges the end state). Otherwise the cruise stays
+/// clamped. Out of line: only such overlaps pay for it.
+void absorb_cruise_overlap(Candidate& c) noexcept;
+
 /// Up to this many valid candidates are kept (10 families, a few roots each).
 struct CandidateList {
   static constexpr int kMax = 32;

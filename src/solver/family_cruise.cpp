@@ -49,6 +49,17 @@ double make_cruise(Candidate& c, const Problem1& q, double V, double v_limit, Pu
 
 }  // namespace
 
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+void absorb_cruise_overlap(Candidate& c) noexcept {
+  const double h = -0.5 * c.t[3];
+  if (!(h > 0) || c.n != 7 || !(c.t[2] >= h) || !(c.t[4] >= h) || c.jerk[2] != -c.jerk[4]) return;
+  c.t[2] -= h;
+  c.t[4] -= h;
+  c.t[3] = 0;
+}
+
 void cruise_position_candidate(const Problem1& q, double V, const Tolerances& tol, CandidateList& out) noexcept {
   if (V == 0.0) return;  // a cruise at rest covers no distance; the no-cruise families hold t4 = 0
   Candidate c;
@@ -65,6 +76,7 @@ void cruise_duration_candidates(const Problem1& q, double T, const Tolerances& t
     Pulse p1, p2;
     make_cruise(c, q, V, tol.v_limit, p1, p2, false);
     c.t[3] = T - p1.duration - p2.duration;
+    if (c.t[3] < 0) absorb_cruise_overlap(c);
     if (!check_limits_and_integrate(c, q, tol)) continue;
     if (std::fabs(c.end_v - q.vf) > tol.v || std::fabs(c.end_a - q.af) > tol.a) continue;
     out.add(c);

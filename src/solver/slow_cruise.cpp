@@ -69,8 +69,12 @@ bool level_candidate(const Problem1& q, const Level& m, const Tolerances& tol, C
   out.n = 0;
   out.family = Family::SlowCruise;
   for (int i = 0; i < 3; ++i) out.push(m.p1.t[i], m.p1.jerk[i]);
-  out.push(m.tc > 0 ? m.tc : 0.0, 0.0);
+  out.push(m.tc, 0.0);
   for (int i = 0; i < 3; ++i) out.push(m.p2.t[i], m.p2.jerk[i]);
+  if (m.tc < 0) {  // (solve_level and newton_level accept t_c down to -1e-12 T)
+    absorb_cruise_overlap(out);
+    if (out.t[3] < 0) out.t[3] = 0;
+  }
   return is_valid(out, q, tol);
 }
 

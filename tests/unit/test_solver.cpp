@@ -906,6 +906,40 @@ TEST(SolverTest, AHeldStartHoldsPastEveryExtremal) {
   }
 }
 
+// Fuzzing (fuzz_sync crash-61e4b647…, crash-677a29a2…, crash-7ef27c23…, beyond the
+// supported range, durations of 2.7e5-8.0e5 s on a 1e-6-s grid): step 2's
+// pulse - cruise - pulse shapes (the slowing velocity motion, and the extremal
+// cruising at v_min) took t_c = T - T1 - T2 where the two pulses overlap by
+// 7.7e-8 s, 8.4e-8 s and 2.4e-7 s (about 2e-13 of T, within the candidates' negative-
+// duration tolerance of 1e-12), clamped it to 0 and lasted T + |t_c|: off the grid of
+// the synchronised axes. The overlap now comes off the two ramps about the cruise.
+TEST(SolverTest, APulseCruisePulseWhosePulsesOverlapLastsT) {
+  const ProblemAt cases[] = {
+      {{{1, 5.7723055771314086e-16, 301298.08594875084},
+        {-30764454755.512619, -150649.04297437542, 301298.08594875084},
+        {301298.08594875084, -301298.08594875084, 301298.08594875084, -1.1065649691126529, 301298.08594875084}},
+       408425.49210899998},
+      {{{0, 5.7674034666338897e-16, 1.1032968961404575},
+        {-41001520460.430519, -301042.20946071448, 1.1032968961404575},
+        {301042.20959392597, -301042.20959392597, 1.1032968961404575, -1.1051591645950036, 4568.91437341455}},
+       272397.15343499999},
+      {{{0, 439228.74604562117, 301756.51656969509},
+        {116025372760.49585, -150878.25828484754, 301756.51656969509},
+        {301756.51656969509, -301756.51656969509, 301756.51656969509, -1.1082486282182462, 301756.51656969509}},
+       804752.39463300002},
+  };
+  for (const ProblemAt& c : cases) {
+    Profile prof;
+    ASSERT_EQ(solve_for_duration(c.p, c.T, prof), Result::Finished) << c.T;
+    const double ulp = std::nextafter(c.T, 2 * c.T) - c.T;
+    EXPECT_NEAR(prof.duration(), c.T, 4 * ulp) << c.T;  // (a sum of up to 8 phases)
+    const State& e = prof.end_state();
+    EXPECT_NEAR(e.position, c.p.target.position, 1e-8 * std::fabs(c.p.target.position)) << c.T;
+    EXPECT_NEAR(e.velocity, c.p.target.velocity, 1e-8 * c.p.limits.max_velocity) << c.T;
+    EXPECT_NEAR(e.acceleration, c.p.target.acceleration, 1e-10 * c.p.limits.max_acceleration) << c.T;
+  }
+}
+
 // Fuzzing (fuzz_sync crash-262b5b0d…, axis 3, beyond the supported range): the
 // brake from a = -29.7 ends at a = 0.0010000000000012221, 1.2e-15 above a_max =
 // 1e-3; the reduced-jerk shape at T = 57511.671 s then starts with a ramp of
