@@ -128,6 +128,13 @@ Types optimal_type(const Problem1& q, const Tolerances& tol) noexcept {
   // reached in 0.3221 s by a UDU candidate ending 1e-15 off v_f, where the type 2
   // optimum takes 21.08 s and the duration set's search over both types found the
   // former).
+  // The same holds for the pulse's hold at the acceleration limit when its velocity
+  // change |a| t lies within the velocity tolerance (fuzz_sync 0cc6f127, 5c3cf14a,
+  // 80d4849f, 4c97c642, beyond the supported range: from v0 = v_max = 4.1e5 to a
+  // v_f an ulp above it and a_f = a_min at a jerk of 8.4e11, the pulse holds a_max for
+  // 6.9e-11 s to gain that ulp, and D lies 4.6e-6 short of its 2.97e-5; the type 2
+  // optimum takes 1.97e6 s, a type 1 candidate 6.07e-11 s, which the duration set's
+  // search over both types found, and calculate() refused the common duration).
   // And within the position tolerance of d_c: a type 1 candidate, whose end lies
   // at or beyond d_c (P_max(T) >= d_c from the pulse's duration on), is valid for
   // any D up to tol.p short of it, and may be far shorter than the exact type 2
@@ -139,6 +146,7 @@ Types optimal_type(const Problem1& q, const Tolerances& tol) noexcept {
   const double vs = q.v_max > -q.v_min ? q.v_max : -q.v_min;
   double band = (1 + 1e-3) * tol.p;
   if (q.j * p.t[0] * p.t[0] <= tol.v) band += 2 * vs * p.t[0];
+  if (std::fabs(q.a0 + p.jerk[0] * p.t[0]) * p.t[1] <= tol.v) band += 2 * vs * p.t[1];
   if (q.j * p.t[2] * p.t[2] <= tol.v) band += 2 * vs * p.t[2];
   if (q.D > p.displacement + band) return Types::Type1;
   if (q.D < p.displacement - band) return Types::Type2;

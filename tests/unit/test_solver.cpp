@@ -420,6 +420,33 @@ TEST(SolverTest, TheTypeSearchKeepsBothTypesWhenAPulseRampIsWithinTheVelocityTol
   }
 }
 
+TEST(SolverTest, TheTypeSearchKeepsBothTypesWhenAPulseHoldIsWithinTheVelocityTolerance) {
+  // Fuzzing (fuzz_sync crash-0cc6f127…, axis 5, crash-5c3cf14a…, axis 0, crash-4c97c642…,
+  // axis 0; beyond the supported range): the pulse to (v_f, a_f) holds an acceleration
+  // limit for a velocity change within the velocity tolerance (6.9e-11 s at a_max =
+  // 0.84 for an ulp of v = 4.1e5; 5e-4 s at 0.787 for 3.9e-4 against tol_v = 4.1e-3),
+  // and D lies 4.6e-6 (1.6e-6, 7.1e-7) from the critical length, so without a duration
+  // set one type alone was searched: its optimum is 1.97e6 s (1.04e6 s), the other
+  // type's 6.07e-11 s (5e-4 s), and calculate() refused the common duration.
+  const AxisProblem cases[3] = {
+      problem({16.450475699382817, 413077.4653919093, -0}, {16.450500776349557, 413077.46539190935, -0.83861346422446736},
+              {413077.46539190941, -413077.46539190941, 0.83861346422446714, -0.83861346422446714, 838613464224.46716}),
+      problem({10.007381113936589, -94961.098981433039, 0}, {10.007375349070383, -94961.098981433053, 0.19278625162432275},
+              {94961.098981433053, -94961.098981433053, 0.1927862516243227, -0.1927862516243227, 192786251624.32269}),
+      problem({1.0000000000000001e-15, -410764.122870308, 0.78694692993604787},
+              {-205.38207109190992, -410764.12247683451, 0.78694692993604753},
+              {410764.122870308, -410764.122870308, 0.78694692993604787, -786.94692993604792, 786.94692993604792}),
+  };
+  for (const AxisProblem& p : cases) {
+    Profile alone, with_set;
+    DurationSet set;
+    ASSERT_EQ(solve_min_time(p, alone), Result::Finished);
+    ASSERT_EQ(solve_min_time(p, with_set, &set), Result::Finished);
+    EXPECT_LT(alone.duration(), 1e-3);
+    EXPECT_NEAR(alone.duration(), with_set.duration(), 1e-9 * (1 + with_set.duration()));
+  }
+}
+
 TEST(SolverTest, ATargetAtRestIsWaitedAtFromTheOptimumOn) {
   // Fuzzing (fuzz_sync crash-3bed17b0…, axis 1, and crash-42f1b47b…, axis 0): a
   // target at rest a rounding short of the minimal stopping position (1.4e-13 from
