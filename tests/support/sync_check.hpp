@@ -330,8 +330,19 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   if (discrete) {
     // T* is a multiple of the period, every axis accepts it, and no smaller multiple works.
     const double dt = in.control_period;
-    // (T / dt rounds by an ulp of itself: 2e-6 periods at T / dt = 1e10.)
-    if (std::fabs(T / dt - std::round(T / dt)) > 1e-6 + 4e-16 * (T / dt)) {
+    // (T / dt rounds by an ulp of itself: 2e-6 periods at T / dt = 1e10.) And T* is a
+    // profile's duration, the running double sum of its n phases (Profile::append):
+    // each addition rounds by at most eps T / 2, and the phases themselves sum to the
+    // requested k dt only to the rounding of the hold taken as the rest of it and of
+    // the brake's shift (two more), so T* lies within (n + 1) eps T / 2 of k dt,
+    // eps = DBL_EPSILON. Fuzzing (a6b3c8c7): 13 phases at T = 1.67e5 s lasting 8e-11 s
+    // (2.75 ulps, 8.0e-5 periods of 1e-6 s) past k dt, against the 6.7e-5 periods of
+    // the division alone; the bound is now 3.3e-4 periods there (3.3e-11 s), and at
+    // most 2.5e-9 s at T = 1e6 s with 18 phases: far below any period's scale.
+    int phases = 0;
+    for (int i : synced) phases = std::max(phases, t.profile(i).phase_count());
+    const double sum_rounding = (phases + 1) * 0.5 * std::numeric_limits<double>::epsilon();
+    if (std::fabs(T / dt - std::round(T / dt)) > 1e-6 + (4e-16 + sum_rounding) * (T / dt)) {
       char text[160];
       std::snprintf(text, sizeof text, "T* = %.17g is not a multiple of the control period %.17g", T, dt);
       return fail(text);
