@@ -59,6 +59,14 @@ bool three_phase(const Problem1& q, double T, const Tolerances& tol, double s, d
   // over the square of that rounding, the negative ramp is as long as T or longer,
   // and t2 + t1 kept ε of it: 2.4e-9 s past T = 548728.119 s, 5.96e-8 s past
   // 65291.089 s, off the 1-ms grid (fuzz_sync 1040d9e3, 90eaab7f, c5d02a01).
+  //
+  // Both ramps negative leave nothing but a hold of a0 for T: hold_velocity's shape,
+  // decided there with its margin of 1e-6 of each bound. Kept here, it ended right
+  // at the velocity tolerance (a0 = a_f = 1 a rounding above a_max, Δv = 0: the
+  // reduced jerk of the hold at the limit is 1e-23, both ramps -3e7 s, and the hold
+  // of T = 1.00000000502e-8 s drifts by 1.00000000502e-8 against a tolerance of
+  // 1e-8, accepted through the rounding of v0 + a0 T at 0.5; fuzz_step2 6291c82c).
+  if (t1 < 0 && t3 < 0) return false;
   if (t1 < 0 || t3 < 0) {
     t1 = t1 < 0 ? 0.0 : t1;
     t3 = t3 < 0 ? 0.0 : t3;

@@ -985,6 +985,29 @@ TEST(SolverTest, VelocityDurationsLastTWhenARampRoundsToANegativeLength) {
   EXPECT_NEAR(prof.end_state().acceleration, 0.0, tolerance::kAcceleration);
 }
 
+// Fuzzing (fuzz_step2 crash-6291c82c…): a0 = a_f = 1.0000000000000002, an ulp above
+// a_max, and v_f = v0 = 0.5. The reduced-jerk shape's hold at the limit has both
+// ramps negative (-3.3e7 s), and clipped to zero they left the hold of a0 for T =
+// 1.00000000502e-8 s: a drift of 1.00000000502e-8 against tol_v = 1e-8, accepted
+// through the rounding of v0 + a0 T at 0.5. A pure hold is hold_velocity's, with its
+// margin; whatever is answered must end within the tolerance in exact arithmetic.
+TEST(SolverTest, VelocityStepTwoKeepsAHoldOffTheToleranceEdge) {
+  const State start{0.77254901960784306, 0.49999999999999983, 1.0000000000000002};
+  const AxisLimits l{0.99999999999999967, 0, 0.99999999999999967, -0.99999999999999967, 1.0000000000000009};
+  const double T = 1.0000000050247586e-08, vf = 0.49999999999999983;
+  Profile prof;
+  const Result r = solve_velocity_for_duration(start, vf, start.acceleration, l, T, prof);
+  ASSERT_TRUE(r == Result::Finished || r == Result::ErrorDurationInfeasible) << to_string(r);
+  if (r != Result::Finished) return;
+  long double v = start.velocity, a = start.acceleration;
+  for (int k = 0; k < prof.phase_count(); ++k) {
+    const long double t = prof.phase(k).duration, j = prof.phase(k).jerk;
+    v += a * t + j * t * t / 2;
+    a += j * t;
+  }
+  EXPECT_LE(std::fabs(static_cast<double>(v - vf)), tolerance::kVelocity);
+}
+
 TEST(SolverTest, VelocityDurationsLastTWhenTheStartIsARoundingPastThePeak) {
   // Fuzzing (fuzz_sync 1040d9e3, 90eaab7f, velocity axes): a brake from a0 = -9913
   // (or 12226) ends 6.6e-13 above a_max = 0.636, and the target holds a_f = a_max.
