@@ -771,5 +771,66 @@ TEST(SynchronizerTest, ALineIsNotTakenAlongADisplacementOffItByMoreThanItsAxesRo
   }
 }
 
+// Fuzzing (fuzz_sync crash-3bdd5a5b…, crash-7f63c25e…): the per-axis off-line test
+// weighted every axis's positions by 1 in the rounding that reaches axis i through
+// d.u (u_i P): an axis at p = 1e12 with u_0 = -1.8e-10 let axis 1 (u_1 = 2.5e-6)
+// take its displacement of 2.5e-7, all of it off the velocity's direction, as
+// rounding within 5e-6, and the line ended it at 3.2e-14; in the second input an
+// axis at 4e8 with u = 1 let a share of 4.9e-7 be off by 3.4e-8 (bound 1e-6). The
+// share is u_i (e.u), |e.u| <= eps sum_j (|p0_j| + |pf_j|) |u_j|: 1e-15 and 4e-10.
+TEST(SynchronizerTest, ALineWeighsEachAxisPositionsByItsShareOfTheDirection) {
+  Input<6> a;
+  a.synchronization = Synchronization::Phase;
+  a.current_position << 1000000000000, 0, 0, 0, 0, 0;
+  a.current_velocity << -0.00011347546231212483, 1.5847818253070347, 630957.34448019334, 142.21361511653348, 0,
+      142.21361511653348;
+  a.current_acceleration.setZero();
+  a.target_position << 1000000000000, 2.511886431509577e-07, -1.0000000000000001e-15, -1.0000000000000001e-15, 0,
+      -1.0000000000000001e-15;
+  a.target_velocity.setZero();
+  a.target_acceleration.setZero();
+  a.max_velocity << 0.00011347546231212483, 1.5847818253070347, 630957.34448019334, 142.21361511653348,
+      142.21361511653348, 142.21361511653348;
+  a.max_acceleration << 0.0015679446922632003, 251.18864315095772, 634871.14366671455, 9.070065788561708,
+      142.21361511653348, 142.21361511653348;
+  a.max_jerk << 0.0015684956895008458, 0.0011135061166113794, 7423149980.1779432, 0.71598176364120514,
+      7423.1499801779282, 7423.1499801779282;
+  Vector<6> amin6;
+  amin6 << -0.0015679446922632003, -3.7311877646360188, -634871.14366671455, -9.070065788561708, -142.21361511653348,
+      -142.21361511653348;
+  a.min_acceleration = amin6;
+  Input<3> b;
+  b.synchronization = Synchronization::Phase;
+  b.current_position << 409038988.60933101, 1.0000000000000001e-15, 1000000000000;
+  b.current_velocity << 138312296.56945446, 68.437497025908712, 6.7603957096555547;
+  b.current_acceleration.setZero();
+  b.target_position << 409038988.67776853, 6.8437498025908712e-08, 1000000000000;
+  b.target_velocity.setZero();
+  b.target_acceleration.setZero();
+  b.max_velocity << 258086154.04180768, 68.437497025908712, 94.60656263768459;
+  b.max_acceleration << 258086154.04180768, 127313.73449612981, 68.437497025908712;
+  b.max_jerk << 3981071.705534969, 4.0462216369114072, 2799.3604566431823;
+  Vector<3> vmin3, amin3;
+  vmin3 << -747182.02132851409, -68.437497025908712, -94.60656263768459;
+  amin3 << -68437497.025908709, -127313.73449612981, -68.437497025908684;
+  b.min_velocity = vmin3;
+  b.min_acceleration = amin3;
+  detail::LineProblem<6> la;
+  detail::LineProblem<3> lb;
+  EXPECT_FALSE(detail::make_line<6>(a, la));
+  EXPECT_FALSE(detail::make_line<3>(b, lb));
+  auto ends_on_target = [](const auto& in, auto& t) {
+    const Result r = calculate(in, t);
+    ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
+    if (r != Result::Finished) return;
+    EXPECT_NE(t.synchronization(), Synchronization::Phase);
+    EXPECT_NEAR(t.profile(1).end_state().position, in.target_position[1], tolerance::kPosition);
+  };
+  Trajectory<6> ta;
+  Trajectory<3> tb;
+  ends_on_target(a, ta);
+  ends_on_target(b, tb);
+}
+
 }  // namespace
 }  // namespace softmotion

@@ -36,8 +36,8 @@ bool parallel(const Vector<N>& x, const Vector<N>& u, double offset = 0.0) noexc
 }
 
 /// The displacement's off-line part, axis by axis, within the rounding that can
-/// reach that axis: |d_i - (d.u) u_i| <= tol (|d| + |p0_i| + |pf_i| + |u_i| P),
-/// P = |p0| + |pf| (`position_scale`, the norm test's offset). With d = D u + e, e the rounding of the
+/// reach that axis: |d_i - (d.u) u_i| <= tol (|d| + |p0_i| + |pf_i| + |u_i| W),
+/// W = sum_j (|p0_j| + |pf_j|) |u_j|. With d = D u + e, e the rounding of the
 /// positions, the off-line part is e_i - (e.u) u_i: axis i's own positions' share
 /// and, through d.u, u_i times everyone's (a displacement of 3.7e-9 from p = 0
 /// off by 2.5e-17 because the other axes' start near 1 to 3); u's own rounding adds
@@ -46,12 +46,21 @@ bool parallel(const Vector<N>& x, const Vector<N>& u, double offset = 0.0) noexc
 /// with a tiny share be off by 1e-12 of another axis's positions: a line along a
 /// velocity of -4e5 at p = 1e10 took axis 1's displacement of -2.6e-3 (u_1 = 4e-7,
 /// tolerance 1e-8) as rounding within 0.02 and ended it at +1.0e-3 (fuzz_sync).
+///
+/// The share that reaches axis i through d.u is u_i (e.u), and |e.u| is at most W
+/// in units of the rounding: each axis's positions weighted by its own share of the
+/// direction. P = |p0| + |pf| in its place (what the test took before) weighted
+/// every axis by 1, so that an axis of u_j = 1.8e-10 at p = 1e12 lent 2e12 to an
+/// axis of u_i = 2.5e-6 whose displacement of 2.5e-7 was all off the line (bound
+/// 5e-6 against a real rounding of 1e-15), and the axis ended at 3.2e-14
+/// (fuzz_sync 3bdd5a5b; 7f63c25e: 3.4e-8 off line, taken within 1e-6).
 template <int N>
-bool displacement_parallel(const Vector<N>& d, const Vector<N>& u, const Vector<N>& p0, const Vector<N>& pf,
-                           double position_scale) noexcept {
+bool displacement_parallel(const Vector<N>& d, const Vector<N>& u, const Vector<N>& p0, const Vector<N>& pf) noexcept {
   const double n = d.norm(), s = d.dot(u);
+  double w = 0;
+  for (int j = 0; j < d.size(); ++j) w += (std::fabs(p0[j]) + std::fabs(pf[j])) * std::fabs(u[j]);
   for (int i = 0; i < d.size(); ++i) {
-    const double bound = kCollinearTolerance * (n + std::fabs(p0[i]) + std::fabs(pf[i]) + std::fabs(u[i]) * position_scale);
+    const double bound = kCollinearTolerance * (n + std::fabs(p0[i]) + std::fabs(pf[i]) + std::fabs(u[i]) * w);
     if (!(std::fabs(d[i] - s * u[i]) <= bound)) return false;
   }
   return true;
@@ -89,7 +98,7 @@ bool make_line(const Input<N>& in, LineProblem<N>& out) noexcept {
   for (const Vector<N>* c : candidates) {
     if (!parallel<N>(*c, out.u, c == &d ? position_scale : 0.0)) return false;
   }
-  if (!displacement_parallel<N>(d, out.u, in.current_position, in.target_position, position_scale)) return false;
+  if (!displacement_parallel<N>(d, out.u, in.current_position, in.target_position)) return false;
   AxisProblem& p = out.line;
   p.current = State{0.0, in.current_velocity.dot(out.u), in.current_acceleration.dot(out.u)};
   p.target = State{d.dot(out.u), in.target_velocity.dot(out.u), in.target_acceleration.dot(out.u)};
