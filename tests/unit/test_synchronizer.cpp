@@ -832,6 +832,45 @@ TEST(SynchronizerTest, ALineWeighsEachAxisPositionsByItsShareOfTheDirection) {
   ends_on_target(b, tb);
 }
 
+// Fuzzing (fuzz_sync crash-6a91ad29…, beyond the supported range): v_max = 5e11 makes
+// the solver's excess over the velocity limits 0.25, and v_min = -8.8e-7 lies within
+// it. Four axes go 5 units back: the closed-form rest-to-rest optimum that keeps
+// v_min takes 5.66e6 s, the general search of a duration set 614 s within the excess.
+// calculate() took the first and refused to stretch three resting axes beyond 1e6 s
+// (ErrorNoCommonDuration) where the sets share 614 s. The limit is not resolved by
+// the tolerances: ErrorOutOfRange, naming it.
+TEST(SynchronizerTest, AVelocityLimitWithinTheLimitToleranceOfZeroIsOutOfRange) {
+  Input<7> in;
+  in.synchronization = Synchronization::Time;
+  in.minimum_duration = 15.126946744769567;
+  in.current_position << 0, 1, 2, 3, 4, 5, 6;
+  in.current_velocity.setZero();
+  in.current_acceleration.setZero();
+  in.target_position << -5.0023001938906226, -4.0023001938906226, -3.0023001938906226, -1.9930930604791959, 4, 5, 6;
+  in.target_velocity.setZero();
+  in.target_acceleration.setZero();
+  in.max_velocity << 500230019389.06232, 500230019389.06232, 500230019389.06232, 499309306047.91962,
+      1.7662770399664427e-06, 1.7662770399664427e-06, 1.7662770399664427e-06;
+  in.max_acceleration << 5.0023001938906235e-05, 5.0023001938906235e-05, 5.0023001938906235e-05,
+      4.9930930604791962e-05, 0.00011347546231212483, 0.00011347546231212483, 0.00011347546231212483;
+  in.max_jerk << 5.6763832712577012e-05, 5.6763832712577012e-05, 5.6763832712577012e-05, 5.6659354340533905e-05,
+      0.00011347546231212483, 0.00011347546231212483, 0.00011347546231212483;
+  Vector<7> vmin, amin;
+  vmin << -8.8354479794886925e-07, -8.8354479794886925e-07, -8.8354479794886925e-07, -8.8191856311401813e-07,
+      -1000000000000, -1000000000000, -1000000000000;
+  amin << -5.6763832712577012e-05, -5.6763832712577012e-05, -5.6763832712577012e-05, -5.6659354340533905e-05,
+      -0.0001, -0.0001, -0.0001;
+  in.min_velocity = vmin;
+  in.min_acceleration = amin;
+  Trajectory<7> t;
+  Validation details;
+  EXPECT_EQ(calculate(in, t, &details), Result::ErrorOutOfRange);
+  EXPECT_EQ(details.code, Result::ErrorOutOfRange);
+  EXPECT_EQ(details.field, Field::MinVelocity);
+  EXPECT_EQ(details.axis, 0);
+  EXPECT_EQ(details.value, vmin[0]);
+}
+
 // Fuzzing (fuzz_sync crash-53303d3c…, crash-94f51ba9…, beyond the supported range):
 // discrete durations of 3.98e5 s (period 1e-3 s) and 6.15e5 s (1e-6 s) whose axes
 // lasted 2.9e-7 s past and 1.07e-7 s short of T (the same-jerk cruise overlap and the

@@ -64,6 +64,23 @@ inline bool accepts(const DurationSet& s, double t_opt, double T, double period 
   return s.contains(T) || std::fabs(T - t_opt) <= lasting_band(T, period);
 }
 
+/// A velocity limit that is nonzero but lies within the solver's own excess over
+/// the limits of zero (tolerance::kLimitSolver scaled by the larger velocity
+/// limit): the axis's motion is not resolved by the tolerances. With v_max = 5e11
+/// the excess is 0.25, and v_min = -8.8e-7 is not a limit at that scale: the
+/// closed-form rest-to-rest optimum that keeps it takes 5.66e6 s back over 5 units,
+/// the general search (which a duration set runs) a 614-s motion whose velocity
+/// goes far below v_min, within the excess, and calculate(), with the first for four such axes, refused to
+/// stretch resting axes to 5.66e6 s where the sets had 614 s in common (fuzz_sync
+/// 6a91ad29). Field::MinVelocity or MaxVelocity when so, else Field::None. Asked
+/// only where calculate() already fails.
+inline Field unresolved_velocity_limit(const AxisLimits& l) noexcept {
+  const double tol = tolerance::scaled(tolerance::kLimitSolver, std::fmax(l.max_velocity, -l.min_velocity));
+  if (l.min_velocity < 0 && -l.min_velocity < tol) return Field::MinVelocity;
+  if (l.max_velocity > 0 && l.max_velocity < tol) return Field::MaxVelocity;
+  return Field::None;
+}
+
 /// Conservative per-axis form of norm limits (used when the motion is not a line):
 /// |x| <= sqrt(n) max_i |x_i|, so per-axis limits norm/sqrt(n) keep every norm
 /// within its limit.
@@ -509,7 +526,19 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
       if (lasts(Access::profile(traj, i).duration(), T)) continue;  // optimal at T, or solved at T
       // No axis is stretched beyond the longest supported duration (an axis whose own
       // optimum is longer still gets it, unsynchronised or alone).
-      if (T > tolerance::kMaxDuration) return fail(Result::ErrorNoCommonDuration, Field::Duration, i, T);
+      if (T > tolerance::kMaxDuration) {
+        // (Beyond the range: an axis whose velocity limit the tolerances do not
+        // resolve may have set T there, unresolved_velocity_limit; that is the answer.)
+        for (int a = 0; a < n; ++a) {
+          if (!detail::synchronised(in, a)) continue;
+          const AxisLimits l = problem_of(a).limits;
+          const Field f = detail::unresolved_velocity_limit(l);
+          if (f != Field::None) {
+            return fail(Result::ErrorOutOfRange, f, a, f == Field::MinVelocity ? l.min_velocity : l.max_velocity);
+          }
+        }
+        return fail(Result::ErrorNoCommonDuration, Field::Duration, i, T);
+      }
       Result ri;
       if (kept(i) && !traj.has_duration_set(i) && !lasts(Access::min_durations(traj)[i], T)) {
         // The cheap shapes first; when they do not fit, the duration set decides
