@@ -196,6 +196,20 @@ bool has_forward_only(const Input<N>& in) {
   return false;
 }
 
+/// Axis `i` (the one a refusal names) has no duration from minimum_duration up to
+/// tolerance::kMaxDuration by its one-axis duration set, so that None, which
+/// stretches no axis beyond kMaxDuration, must answer ErrorDurationInfeasible: an
+/// axis that is not forward-only but whose way back takes longer than that
+/// (fuzz_sync 6d209d2f: from v0 = vf = 226.56 with D = 0 at a jerk of 0.3045, the
+/// stop covers 6180 and v_min = -0.00882 brings it back no sooner than
+/// 2·6180/0.00882 = 1.4e6 s: the set blocks (4.4e-11, 1400811.7)).
+template <int N>
+bool cannot_last_minimum(const Input<N>& in, int i) {
+  if (i < 0 || i >= in.axes()) return false;
+  const DurationSet s = testing::reference_set(in, i);
+  return !(s.next_feasible(in.minimum_duration) <= tolerance::kMaxDuration);
+}
+
 /// The calculation plans one straight line (`lp`): a phase request, every axis
 /// position-controlled, collinear data (detail::make_line).
 template <int N>
@@ -498,7 +512,8 @@ void run(Bytes& b, const Options& o, int n) {
       case Result::ErrorPositionUnreachable:
       case Result::ErrorNoCommonDuration: explained = has_forward_only(in); break;
       case Result::ErrorDurationInfeasible:
-        explained = in.synchronization == Synchronization::None && in.minimum_duration > 0 && has_forward_only(in);
+        explained = in.synchronization == Synchronization::None && in.minimum_duration > 0 &&
+                    (has_forward_only(in) || cannot_last_minimum(in, details.axis));
         break;
       default: explained = is_input_error(r) && line_or_norm_limits_explain(in, r); break;
     }
@@ -514,6 +529,19 @@ void run(Bytes& b, const Options& o, int n) {
       // axis stretched to the 3.3e5 s of another, a forward-only-like axis with
       // v_min = -2e-3 whose next feasible duration is its way back).
       explained = explained || (r == Result::ErrorOutOfRange && (in.minimum_duration > 1e4 || lasts_beyond_range(in)));
+      // A straight line whose own problem lies beyond the range, every axis inside
+      // it: the line's coordinate is the arc length, |s| = |x| <= sqrt(n) max_i |x_i|,
+      // and its limits are the binding axis's over its share, so the line travels up
+      // to sqrt(7) times its largest axis (fuzz_sync 13fafc8a: the line's start
+      // covers 11646 before it can turn, the largest axis, u = 0.443, 5160). A
+      // Finished answer is judged by the range's contract there already
+      // (phase_beyond_range), so the error side takes the same boundary: a line
+      // stretched to 7496 s whose slow cruise carries a velocity rounding of 1e-11
+      // (ε of its 4.3e4 change) ends 7.5e-8 off on its stored states, against the
+      // contract's 1.1e-8 (tolerance plus 4 kTravelRelative of its path of 2.5e4).
+      detail::LineProblem<N> line_lp;
+      explained = explained || (r == Result::ErrorOutOfRange && phase_line(in, line_lp) &&
+                                !in_supported_range(line_lp.line, 0));
     }
     if (!explained) finding(std::string("valid input answered with ") + to_string(r) + " (" + describe(details) + ")", what);
     if (details.code != r) finding("details carry another code than the result", what);

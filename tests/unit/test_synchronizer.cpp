@@ -930,4 +930,129 @@ TEST(SynchronizerTest, LongDiscreteDurationsStayOnTheGrid) {
 }
 
 }  // namespace
+// An input from rows of (p0, v0, a0, pf, vf, af, v_max, v_min, a_max, a_min, j_max),
+// as the fuzz harnesses print them.
+template <int N>
+Input<N> input_from_rows(const double (&r)[N][11]) {
+  Input<N> in;
+  Vector<N> vmin, amin;
+  for (int i = 0; i < N; ++i) {
+    in.current_position[i] = r[i][0];
+    in.current_velocity[i] = r[i][1];
+    in.current_acceleration[i] = r[i][2];
+    in.target_position[i] = r[i][3];
+    in.target_velocity[i] = r[i][4];
+    in.target_acceleration[i] = r[i][5];
+    in.max_velocity[i] = r[i][6];
+    vmin[i] = r[i][7];
+    in.max_acceleration[i] = r[i][8];
+    amin[i] = r[i][9];
+    in.max_jerk[i] = r[i][10];
+  }
+  in.min_velocity = vmin;
+  in.min_acceleration = amin;
+  return in;
+}
+
+// A phase-synchronised answer lasting T whose every axis the reference checker
+// accepts (its start as u_i times the line's, as fuzz_sync checks it).
+template <int N>
+void expect_phase_line_lasting(const Input<N>& in, double T) {
+  Trajectory<N> t;
+  ASSERT_EQ(calculate(in, t), Result::Finished);
+  EXPECT_EQ(t.synchronization(), Synchronization::Phase);
+  EXPECT_NEAR(t.duration(), T, 1e-9 * (1 + T));
+  detail::LineProblem<N> lp;
+  ASSERT_TRUE(detail::make_line<N>(in, lp));
+  for (int i = 0; i < N; ++i) {
+    const AxisProblem ap = detail::axis_problem(in, i);
+    testing::CheckOptions opt{16, true, true};
+    opt.end_position_scale = std::fabs(ap.target.position - ap.current.position);
+    opt.start_velocity_shift = lp.u[i] * lp.line.current.velocity - ap.current.velocity;
+    opt.start_acceleration_shift = lp.u[i] * lp.line.current.acceleration - ap.current.acceleration;
+    EXPECT_TRUE(testing::ProfileIsValid(t.profile(i), ap, opt)) << "axis " << i;
+    EXPECT_NEAR(t.profile(i).duration(), t.duration(), 1e-9 * (1 + T)) << "axis " << i;
+  }
+}
+
+TEST(SynchronizerTest, APhaseLineStepsPastTheEdgeOfItsBlockedIntervalWhereStep2RefusesIt) {
+  // fuzz_sync 8e7a8d69 and e3e02f40 (inside the supported range): the line's set
+  // blocks (0.99126, 3999.0138390542634) s and (1.4e-8, 17.778509202040155) s, and
+  // the minimum duration lies inside; step 2 refuses the blocked interval's upper
+  // edge by rounding and finishes 1e-9 of it later. The time synchronisation steps
+  // past such an edge; the phase path answered ErrorNoSolution.
+  {
+    const double r[3][11] = {
+      {0, 0.99999999999999933, -1.0000000000000001e-15, 0.99101090025666938, 0.99999999999999956, 1.0000000000000001e-15, 0.99999999999999956, -0.99999999999999978, 0.001, -0.001, 0.3925926533410195},
+      {1, 0, -0, 1, 0, 0, 0.99999999999999956, -0.99999999999999978, 0.001, -0.001, 0.3925926533410195},
+      {2, 0, -0, 2, 0, 0, 0.99999999999999956, -0.99999999999999978, 0.001, -0.001, 0.3925926533410195}};
+    Input<3> in = input_from_rows(r);
+    in.synchronization = Synchronization::Phase;
+    in.minimum_duration = 146.11872781107471;
+    expect_phase_line_lasting(in, 3999.0138390542634);
+  }
+  {
+    const double r[3][11] = {
+      {0.21220721751735705, 0, 0, 0.21220721751735705, -0, 0, 1643.184291506273, -1643.184291506273, 295520.9235202882, -317.65872199586579, 317.65872199586579},
+      {1.212207217517357, -1.6431842915062732e-06, -1021.7356032962671, 1.212207217517357, 1.3642420526593924e-12, -1021.7356038071341, 1643.184291506273, -1643.184291506273, 317.65872199586579, -295520.9235202882, 317.65872199586579},
+      {2.2122072175173573, 0, 0, 2.2122072175173573, -0, 0, 1643.184291506273, -1643.184291506273, 295520.9235202882, -317.65872199586579, 317.65872199586579}};
+    Input<3> in = input_from_rows(r);
+    in.synchronization = Synchronization::Phase;
+    in.minimum_duration = 1.0944997993195433;
+    expect_phase_line_lasting(in, 17.778509202040155);
+  }
+}
+
+// A valid line lasting the minimum duration, or ErrorOutOfRange on target_position
+// naming `axis`: never ErrorNoSolution.
+template <int N>
+void expect_line_finished_or_out_of_range(const Input<N>& in, int axis) {
+  Trajectory<N> t;
+  Validation v;
+  const Result res = calculate(in, t, &v);
+  ASSERT_TRUE(res == Result::Finished || res == Result::ErrorOutOfRange) << to_string(res);
+  if (res == Result::ErrorOutOfRange) {
+    EXPECT_EQ(v.field, Field::TargetPosition);
+    EXPECT_EQ(v.axis, axis);
+  } else {
+    expect_phase_line_lasting(in, in.minimum_duration);
+  }
+}
+
+TEST(SynchronizerTest, ALineBeyondTheRangeThatStep2CannotStretchIsOutOfRangeNotNoSolution) {
+  // fuzz_sync 13fafc8a and e0521a32: every axis inside the supported range, the
+  // line's own problem beyond it (its coordinate is the arc length: the start covers
+  // 11646 before it can turn, 16740 in e0521a32). Stretched to 7496 s (9769 s), its
+  // slow cruise carries the rounding of a velocity change of 4.3e4 (9.4e4) for the
+  // whole cruise and ends 7.5e-8 (1.6e-7) off on its stored states, beyond the
+  // range's contract (1.1e-8), so step 2 refuses it with ErrorOutOfRange; calculate()
+  // answered ErrorNoSolution. A valid profile, or ErrorOutOfRange naming an axis.
+  {
+    const double r[7][11] = {
+      {0, -0, -0, 0, 0, 0, 521971.82204356423, -521971.82204356423, 521971.82204356423, -1.3498376236816547, 521971.82204356423},
+      {1, 11982.17064163967, 0.37626243007896987, 1, -0, -0, 145497.78636276745, -145497.78636276745, 0.37626243007896987, -145497.78636276745, 145497.78636276745},
+      {2, 19059.015054307634, 0.59848849876370447, 2, -0, -0, 231430.8970880213, -231430.8970880213, 0.59848849876370447, -231430.8970880213, 231430.8970880213},
+      {3, 19059.015054307634, 0.59848849876370447, 3, -0, -0, 231430.8970880213, -231430.8970880213, 0.59848849876370447, -231430.8970880213, 231430.8970880213},
+      {4, 19059.015054307634, 0.59848849876370447, 4, -0, -0, 231430.8970880213, -231430.8970880213, 0.59848849876370447, -231430.8970880213, 231430.8970880213},
+      {5, 19059.015054307634, 0.59848849876370447, 5, -0, -0, 231430.8970880213, -231430.8970880213, 0.59848849876370447, -231430.8970880213, 231430.8970880213},
+      {6, 15850.307088788202, 0.49772910444123497, 6, -0, -0, 192468.01464957107, -192468.01464957107, 0.49772910444123497, -192468.01464957107, 192468.01464957107}};
+    Input<7> in = input_from_rows(r);
+    in.synchronization = Synchronization::Phase;
+    in.minimum_duration = 7496.4705882352937;
+    expect_line_finished_or_out_of_range(in, 2);  // the largest share of the line (axes 2 to 5 alike: the first)
+  }
+  {
+    const double r[5][11] = {
+      {0, 42715.481715856346, -4.5288613088760445e-16, 4.5288613088760445e-16, 31995.059261876828, 72430.952277855322, 59848.614491996515, -59848.614491996515, 329819.51483666262, -329819.51483666262, 1206218.0155665763},
+      {1, 46776.514439984407, -4.9594277742322305e-16, 1.0000000000000004, 35036.883384035005, 79317.084790577035, 65538.522979099027, -65538.522979099027, 361176.01109994901, -361176.01109994901, 1320895.1920112544},
+      {2, -54450.75121317061, 5.7730801691280879e-16, 1.9999999999999993, -40785.095753055793, -92329.98445035718, 76290.887688782983, -76290.887688782983, 420431.17919359077, -420431.17919359077, 1537603.5675158787},
+      {3, -12572.475313559451, 1.3329826731941636e-16, 3, -9417.1264508178738, -21318.648950478833, 17615.281345921208, -17615.281345921208, 97075.990756644693, -97075.990756644693, 355026.92734124127},
+      {4, 41956.511029593246, -4.4483922883356037e-16, 4.0000000000000009, 31426.569545512444, 71143.995714361678, 58785.221497507016, -58785.221497507016, 323959.26619932556, -323959.26619932556, 1184785.8771876325}};
+    Input<5> in = input_from_rows(r);
+    in.synchronization = Synchronization::Phase;
+    in.minimum_duration = 9769.4117647058829;
+    expect_line_finished_or_out_of_range(in, 2);  // |u_2| the largest: the axis moving at -5.4e4
+  }
+}
+
 }  // namespace softmotion

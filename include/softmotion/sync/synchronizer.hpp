@@ -101,6 +101,28 @@ inline double next_multiple(double T, double dt) noexcept {
   return (k > 0 ? k : 0.0) * dt;
 }
 
+/// The straight line's profile of duration T (`line` holds its optimum, which does
+/// not last T), stepping T just past a set edge where step 2 refuses by rounding,
+/// as the time synchronisation does for an axis: next_feasible() returns the upper
+/// edge of a blocked interval, the duration of an extremal, where step 2 may refuse
+/// (fuzz_sync 8e7a8d69: the edge 3999.0138390542634 s refused, 4e-6 s past it
+/// finished; e3e02f40 at 17.778509202 s). At most four steps of 1e-9 T + 1e-12,
+/// each still accepted by the set; T is updated to the duration answered. Off the
+/// common path: only a refusal steps.
+template <int N>
+Result stretch_line(const LineProblem<N>& lp, const DurationSet& set, Profile& line, double& T, double period) noexcept {
+  const double t_opt = line.duration();
+  Result r = solve_for_duration(lp.line, T, line);
+  for (int bump = 0; bump < 4 && r == Result::ErrorDurationInfeasible; ++bump) {
+    double next = T * (1 + 1e-9) + 1e-12;
+    if (period > 0) next = next_multiple(next, period);
+    if (!(next <= tolerance::kMaxDuration) || !accepts(set, t_opt, next, period)) break;
+    T = next;
+    r = solve_for_duration(lp.line, T, line);
+  }
+  return r;
+}
+
 /// Whether the duration set of a motion is [T, inf) from its optimum `optimum` (of T) on
 /// without computing it: true when the motion starts at rest (it can wait there
 /// first), or ends at rest after an optimum that moves (it can wait at the target).
@@ -333,10 +355,21 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
       if (T > tolerance::kMaxDuration && !lasts(line.duration(), T)) {
         return fail(Result::ErrorNoCommonDuration, Field::Duration, -1, T);
       }
-      if (!detail::accepts(set, line.duration(), T, period) ||
-          (!lasts(line.duration(), T) &&
-           solve_for_duration(lp.line, T, line) != Result::Finished)) {
-        return no_solution(Field::None, -1, T);
+      if (!detail::accepts(set, line.duration(), T, period)) return no_solution(Field::None, -1, T);
+      if (!lasts(line.duration(), T)) {
+        const Result rl = detail::stretch_line(lp, set, line, T, period);
+        if (rl != Result::Finished) {
+          const Result rn = no_solution(Field::None, -1, T);
+          if (rn != Result::ErrorNoSolution || rl != Result::ErrorOutOfRange) return rn;
+          // Every axis inside the range, but the line's own problem beyond it (its
+          // coordinate is the arc length, up to sqrt(n) times the largest axis's
+          // travel), and double precision cannot stretch it within the tolerances:
+          // its answer missed on its stored states (fuzz_sync e0521a32). Named after
+          // the axis with the largest share of the line.
+          int k = 0;
+          for (int i = 1; i < n; ++i) k = std::fabs(lp.u[i]) > std::fabs(lp.u[k]) ? i : k;
+          return fail(rl, Field::TargetPosition, k, in.target_position[k]);
+        }
       }
       for (int i = 0; i < n; ++i) {
         detail::write_line_axis(line, State{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]},
