@@ -426,7 +426,25 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   if (T > ref && T - ref <= 5e-9 * (1 + ref)) {
     for (int i : synced) stepped = stepped || (beyond_at(i, T) && !step2_finishes(i, ref));
   }
-  if (!close(T, ref) && !stepped) {
+  // Beyond the range a T* before the scan's duration is a valid answer when every
+  // synchronised axis whose set refuses T* lies beyond the range there and its step 2
+  // finishes at T* (its profile is judged above, all_axes_valid): the sets are exact
+  // for the target itself, step 2 answers within the end tolerances, and beyond the
+  // range those can dwarf the motion. An axis at p = 9.91e10 has tol_p = 1e-8 |p| =
+  // 991 against a displacement of 1.5e-5 at velocities below 2.7e-4; its set blocks
+  // (463.16, 29419.2412) s while step 2 ends 1.8e-4 (12 ulps of p) from the target at
+  // 29419.1857 s and at 29418 s alike (fuzz_sync f08c4057: T* = 29419.1857 s, the
+  // edge of another axis's set, the scan 29419.2412 s). Inside the range the sets
+  // and step 2 agree (fuzz_step2), and this stays a finding.
+  bool earlier_within_tolerances = false;
+  if (T < ref) {
+    earlier_within_tolerances = true;
+    for (int i : synced) {
+      if (detail::accepts(sets[static_cast<std::size_t>(i)], sets[static_cast<std::size_t>(i)].t_min, T)) continue;
+      earlier_within_tolerances = earlier_within_tolerances && beyond_at(i, T) && step2_finishes(i, T);
+    }
+  }
+  if (!close(T, ref) && !stepped && !earlier_within_tolerances) {
     std::snprintf(buf, sizeof buf, "T* = %.17g, the independent scan finds %.17g", T, ref);
     return fail(buf);
   }
