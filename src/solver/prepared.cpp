@@ -336,21 +336,18 @@ bool wait_at_rest(const Prepared& pr, double T, Profile& profile) noexcept {
   const double wait = T - c.duration;
   if (!(wait >= 0)) return false;  // (at the optimum itself: the optimum)
   Profile waited;  // (built aside: a refusal leaves the caller's profile untouched)
+  bool built;
   if (start_at_rest) {
     waited.reset(pr.start);
-    if ((wait > 0 && !waited.append(wait, 0.0)) || !waited.append(c.t, c.jerk, c.n) || !reaches_target(pr, waited)) {
-      return false;
-    }
-    profile = waited;
-    return true;
+    built = (wait == 0 || waited.append(wait, 0.0)) && waited.append(c.t, c.jerk, c.n);
+  } else {
+    build_profile(pr, c, waited);
+    const State& e = waited.end_state();
+    const double v = e.velocity + e.acceleration * wait;  // held through the wait
+    built = !(v > q.v_max + pr.tol.v_limit) && !(v < q.v_min - pr.tol.v_limit) &&
+            (wait == 0 || waited.append(wait, 0.0));
   }
-  build_profile(pr, c, waited);
-  const State& e = waited.end_state();
-  const double v = e.velocity + e.acceleration * wait;
-  if (v > q.v_max + pr.tol.v_limit || v < q.v_min - pr.tol.v_limit || (wait > 0 && !waited.append(wait, 0.0)) ||
-      !reaches_target(pr, waited)) {
-    return false;
-  }
+  if (!built || !reaches_target(pr, waited)) return false;
   profile = waited;
   return true;
 }
