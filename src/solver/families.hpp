@@ -38,10 +38,8 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
 /// overlap comes off both, |t_c|/2 each: their meeting point moves from a = 0 to
 /// a = -j|t_c|/2 beside it, the profile lasts T, the position reached is the
 /// v_c t_c the cruise's formula counted, and the velocity changes by j t_c²/4
-/// (second order; is_valid judges the end state). Where they are of the same sign
-/// (one ramp through a = 0) it comes off the longer of the pulses' plateau holds,
-/// moving the end velocity by a_P |t_c| (fuzz_sync 53303d3c). Otherwise the cruise
-/// stays clamped. Out of line: only such overlaps pay for it.
+/// (second order; is_valid judges the end state). Otherwise the cruise stays
+/// clamped. Out of line: only such overlaps pay for it.
 void absorb_cruise_overlap(Candidate& c) noexcept;
 
 /// Up to this many valid candidates are kept (10 families, a few roots each).

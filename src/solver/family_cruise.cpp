@@ -54,26 +54,10 @@ __attribute__((noinline))
 #endif
 void absorb_cruise_overlap(Candidate& c) noexcept {
   const double h = -0.5 * c.t[3];
-  if (!(h > 0) || c.n != 7) return;
-  if (c.t[2] >= h && c.t[4] >= h && c.jerk[2] == -c.jerk[4]) {
-    c.t[2] -= h;
-    c.t[4] -= h;
-    c.t[3] = 0;
-    return;
-  }
-  // Ramps of the same sign about the cruise are one ramp through a = 0, from one
-  // pulse's plateau to the other's, and the overlap comes off the longer plateau
-  // hold instead: from a0 = a_max = 2.96e5 down to a_min = -1.13, held there
-  // 398375.97 s and up to a_f = a_max, the cruise at T = 398377.897 s came out
-  // -2.9e-7 s and the clamped profile lasted that much past T, 2.9e-4 periods off
-  // the 1-ms grid (fuzz_sync 53303d3c). The hold's acceleration a_P moves the end
-  // velocity by a_P |t_c| (3.3e-7 there) and the position by about v |t_c|;
-  // is_valid judges them as before.
-  const int k = c.t[1] >= c.t[5] ? 1 : 5;
-  if (c.jerk[k] == 0 && c.t[k] >= 2 * h) {
-    c.t[k] -= 2 * h;
-    c.t[3] = 0;
-  }
+  if (!(h > 0) || c.n != 7 || !(c.t[2] >= h) || !(c.t[4] >= h) || c.jerk[2] != -c.jerk[4]) return;
+  c.t[2] -= h;
+  c.t[4] -= h;
+  c.t[3] = 0;
 }
 
 void cruise_position_candidate(const Problem1& q, double V, const Tolerances& tol, CandidateList& out) noexcept {

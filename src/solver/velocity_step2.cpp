@@ -196,21 +196,13 @@ bool velocity_for_duration(const Problem1& q, double T, const Tolerances& tol, C
     // it the answer fell short of T by up to 1e-12 T: 9.6e-7 s at T = 1e6 s, off a
     // 1-ms grid that calculate() had put T on (fuzz_sync cd081195, 8bcde7ad,
     // 90eaab7f). Only a duration past the fastest pulse pays.
-    // The rest goes where the acceleration is smallest, start, plateau or end:
-    // held at a_f = a_max = 2.9e5 after a pulse whose plateau is a_min = -1.07, the
-    // 1.07e-7 s of rest at T = 5.4e5 s moved the velocity by 0.031 (tol_v 2.9e-3),
-    // the candidate failed, and the pulse alone lasted 1.07e-7 s short of T: 0.1
-    // periods off the 1-us grid (fuzz_sync 94f51ba9). At the plateau it moves the
-    // velocity by 1.1e-7. (One more comparison, only on this path.)
     const double rest = T - fastest.duration;
     if (rest > 0) {
-      const double a_mid = q.a0 + fastest.jerk[0] * fastest.t[0];
-      const int at = q.a0 == 0 ? 0 : fastest.jerk[1] == 0 && std::fabs(a_mid) < std::fabs(q.af) ? 1 : 2;
       out.n = 0;
       out.family = Family::Velocity;
-      if (at == 0) out.push(rest, 0.0);
-      for (int i = 0; i < 3; ++i) out.push(fastest.t[i] + (at == 1 && i == 1 ? rest : 0.0), fastest.jerk[i]);
-      if (at == 2) out.push(rest, 0.0);
+      if (q.a0 == 0) out.push(rest, 0.0);
+      for (int i = 0; i < 3; ++i) out.push(fastest.t[i], fastest.jerk[i]);
+      if (q.a0 != 0) out.push(rest, 0.0);
       if (valid_velocity(out, q, T, tol)) return true;
     }
     out.n = 0;

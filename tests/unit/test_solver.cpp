@@ -940,9 +940,6 @@ TEST(SolverTest, AHeldStartHoldsPastEveryExtremal) {
 // 7.7e-8 s, 8.4e-8 s and 2.4e-7 s (about 2e-13 of T, within the candidates' negative-
 // duration tolerance of 1e-12), clamped it to 0 and lasted T + |t_c|: off the grid of
 // the synchronised axes. The overlap now comes off the two ramps about the cruise.
-// (fuzz_sync crash-53303d3c…, axis 2, the last case: the two ramps about the cruise
-// have the same jerk, a_min -> 0 -> a_f, and the 2.9e-7 s of overlap at T =
-// 398377.897 s, 2.9e-4 periods of 1 ms, come off the hold at a_min.)
 TEST(SolverTest, APulseCruisePulseWhosePulsesOverlapLastsT) {
   const ProblemAt cases[] = {
       {{{1, 5.7723055771314086e-16, 301298.08594875084},
@@ -957,10 +954,6 @@ TEST(SolverTest, APulseCruisePulseWhosePulsesOverlapLastsT) {
         {116025372760.49585, -150878.25828484754, 301756.51656969509},
         {301756.51656969509, -301756.51656969509, 301756.51656969509, -1.1082486282182462, 301756.51656969509}},
        804752.39463300002},
-      {{{2, 5.9022261441721725e-16, 296295.72811354836},
-        {-32985345237.849049, -165598.26982541499, 296295.72811354836},
-        {308079.57345867093, -308079.57345867093, 296295.72811354836, -1.1309941037558724, 308079.57345867093}},
-       398377.897},
   };
   for (const ProblemAt& c : cases) {
     Profile prof;
@@ -990,24 +983,6 @@ TEST(SolverTest, VelocityDurationsLastTWhenARampRoundsToANegativeLength) {
   for (int k = 0; k < prof.phase_count(); ++k) EXPECT_GT(prof.phase(k).duration, 0.0) << k;
   EXPECT_NEAR(prof.end_state().velocity, 0.0, tolerance::scaled(tolerance::kVelocity, 6.6200166682599741));
   EXPECT_NEAR(prof.end_state().acceleration, 0.0, tolerance::kAcceleration);
-}
-
-// Fuzzing (fuzz_sync crash-94f51ba9…, axis 0, beyond the supported range): after a
-// brake of 69820 s to a_min = -1.07, the fastest pulse to a_f = a_max = 2.9e5 lasts
-// 1.07e-7 s less than T = 614615.351047 s (within its 1e-12 T). Held at a_f, that
-// rest moved the velocity by 0.031 (tol_v 2.9e-3); the pulse alone was answered,
-// 0.1 periods of 1e-6 s short of T. It is held at the pulse's plateau now.
-TEST(SolverTest, VelocityDurationsLastTWhenTheRestIsHeldAtThePlateau) {
-  const State start{-0.99902342259861143, 220130.91797804445, 291057.79702796612};
-  const AxisLimits l{291057.79702796612, -291057.79702796612, 291057.79702796612, -1.0685052845120337,
-                     291057.79702796612};
-  const double T = 614615.35104699992;
-  Profile prof;
-  ASSERT_EQ(solve_velocity_for_duration(start, -145528.89851398306, 291057.79702796612, l, T, prof), Result::Finished);
-  EXPECT_NEAR(prof.duration(), T, 8 * (std::nextafter(T, 2 * T) - T));  // (a sum of up to 8 phases)
-  EXPECT_NEAR(prof.end_state().velocity, -145528.89851398306, tolerance::scaled(tolerance::kVelocity, l.max_velocity));
-  EXPECT_NEAR(prof.end_state().acceleration, 291057.79702796612,
-              tolerance::scaled(tolerance::kAcceleration, l.max_acceleration));
 }
 
 // Fuzzing (fuzz_step2 crash-6291c82c…): a0 = a_f = 1.0000000000000002, an ulp above

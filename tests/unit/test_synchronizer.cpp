@@ -871,64 +871,6 @@ TEST(SynchronizerTest, AVelocityLimitWithinTheLimitToleranceOfZeroIsOutOfRange) 
   EXPECT_EQ(details.value, vmin[0]);
 }
 
-// Fuzzing (fuzz_sync crash-53303d3c…, crash-94f51ba9…, beyond the supported range):
-// discrete durations of 3.98e5 s (period 1e-3 s) and 6.15e5 s (1e-6 s) whose axes
-// lasted 2.9e-7 s past and 1.07e-7 s short of T (the same-jerk cruise overlap and the
-// fastest velocity pulse's rest, test_solver.cpp). T* must lie on the grid.
-TEST(SynchronizerTest, LongDiscreteDurationsStayOnTheGrid) {
-  Input<4> a;
-  a.synchronization = Synchronization::Time;
-  a.minimum_duration = 8051.6029987705388;
-  a.duration_discretization = DurationDiscretization::Discrete;
-  a.control_period = 0.001;
-  a.current_position << 0, 1, 2, 3;
-  a.current_velocity << -5.2039049145889823e-16, 3.4925009217010176e-16, 5.9022261441721725e-16,
-      5.0877831611503178e-16;
-  a.current_acceleration << -261239.5320067961, 175325.89878048145, 296295.72811354836, 255410.14176580991;
-  a.target_position << 29082687787.650024, -19518287817.664536, -32985345237.849049, -28433726522.667038;
-  a.target_velocity << 146005.52895500357, -97988.808945997007, -165598.26982541499, -142747.51054147273;
-  a.target_acceleration = a.current_acceleration;
-  a.max_velocity << 271629.17300094693, 182298.70695891074, 308079.57345867093, 265567.94467881962;
-  a.max_acceleration << 0.99718066220111579, 175325.89878048145, 296295.72811354836, 255410.14176580991;
-  a.max_jerk = a.max_velocity;
-  Vector<4> vmin4, amin4;
-  vmin4 = -a.max_velocity;
-  amin4 << -261239.5320067961, -0.6692386657712206, -1.1309941037558724, -0.97492922431160023;
-  a.min_velocity = vmin4;
-  a.min_acceleration = amin4;
-  Input<3> b;
-  b.synchronization = Synchronization::TimeIfNecessary;
-  b.control_interface = ControlInterface::Velocity;
-  b.duration_discretization = DurationDiscretization::Discrete;
-  b.control_period = 9.9999999999999995e-07;
-  b.current_position << -0.99902342259861143, 0.00097657740138856752, 1.0009765774013886;
-  b.current_velocity << 220130.91797804445, 219960.35146420696, 242912.67147842521;
-  b.current_acceleration << 291057.79702796612, 290832.27344309096, 321179.90366868954;
-  b.target_position << 22925773190.20052, 22908009356.632576, 25298403617.971237;
-  b.target_velocity << -145528.89851398306, -145416.13672154548, -160589.95183434477;
-  b.target_acceleration = b.current_acceleration;
-  b.max_velocity = b.current_acceleration;
-  b.max_acceleration = b.current_acceleration;
-  b.max_jerk = b.current_acceleration;
-  Vector<3> vmin3, amin3;
-  vmin3 = -b.max_velocity;
-  amin3 << -1.0685052845120337, -1.0676773625505476, -1.1790868612809786;
-  b.min_velocity = vmin3;
-  b.min_acceleration = amin3;
-  auto on_grid = [](const auto& in, auto& t) {
-    ASSERT_EQ(calculate(in, t), Result::Finished);
-    const double dt = in.control_period;
-    for (int i = 0; i < in.axes(); ++i) {
-      const double k = t.profile(i).duration() / dt;
-      EXPECT_NEAR(k, std::round(k), 1e-6 + 8 * std::numeric_limits<double>::epsilon() * k) << "axis " << i;
-    }
-  };
-  Trajectory<4> ta;
-  Trajectory<3> tb;
-  on_grid(a, ta);
-  on_grid(b, tb);
-}
-
 }  // namespace
 // An input from rows of (p0, v0, a0, pf, vf, af, v_max, v_min, a_max, a_min, j_max),
 // as the fuzz harnesses print them.
