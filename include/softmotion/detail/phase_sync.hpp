@@ -77,7 +77,13 @@ bool make_line(const Input<N>& in, LineProblem<N>& out) noexcept {
   // The direction comes from the displacement when it is accurate (not a tiny
   // difference of large positions), else from the largest of the other vectors.
   double best = 0;
-  const double dn = d.norm();
+  double dn = d.norm();
+  // A displacement below 1e-150 has subnormal squares (DBL_MIN = 2.2e-308), and
+  // norm() loses its digits there: via points 2.1e-160 apart in z alone gave a u_z
+  // off 1 by far more than epsilon, whose off-line rounding no bound of
+  // displacement_parallel covers, and a valid path was refused (fuzz_path
+  // 972fb363). stableNorm() scales first; only such displacements pay for it.
+  if (dn < 1e-150) dn = d.stableNorm();
   if (dn > 0 && dn >= 1e-3 * position_scale) {
     out.u = d / dn;
     best = dn;
