@@ -997,4 +997,102 @@ TEST(SynchronizerTest, ALineBeyondTheRangeThatStep2CannotStretchIsOutOfRangeNotN
   }
 }
 
+// Fuzzing (fuzz_sync crash-d9e3f145…, crash-b0b3de0e…): an axis far from zero lent
+// the rounding of its positions, 1e-12 of them through W, to an axis at 0 whose
+// share of the direction (which came from the velocities) is small but not tiny:
+// all of the big axis's displacement counted as rounding, and the line ended the
+// small axis at u_i (d.u) from its start, 3.0e-5 and 4.2e-8 from targets within
+// 1e-8. An off-line part beyond half an axis's own end tolerance is not a line.
+TEST(SynchronizerTest, ALineIsNotTakenWhereItsOffLinePartExceedsHalfAnAxissEndTolerance) {
+  Input<2> a;
+  a.synchronization = Synchronization::Phase;
+  a.current_position << 0, -12197603440.923481;
+  a.current_velocity << 0.03486315399914771, 1;
+  a.current_acceleration.setZero();
+  a.target_position << -1.0000000000000001e-15, -12197603440.922609;
+  a.target_velocity.setZero();
+  a.target_acceleration.setZero();
+  a.max_velocity << 0.03486315399914771, 1;
+  a.max_acceleration << 0.0032909904297683235, 1;
+  a.max_jerk << 0.001, 1;
+  Input<7> b;
+  b.synchronization = Synchronization::Phase;
+  b.duration_discretization = DurationDiscretization::Discrete;
+  b.control_period = 0.0001;
+  b.minimum_duration = 783.64189662175193;
+  b.current_position << 10000000, 0, 0, 1.0000000000000001e-15, 10000, 0, 0;
+  b.current_velocity << 75152.624542284102, 0, 0, 0, -101.65687434136247, 0, -716.10755548943916;
+  b.current_acceleration.setZero();
+  b.target_position << 9999999.9999956135, 0, 0, 9.9999999999999929e-16, 10000, 1.9762625833649862e-323,
+      -1.0000000000000001e-15;
+  b.target_velocity.setZero();
+  b.target_acceleration.setZero();
+  b.max_velocity << 75152.624542284117, 0.1, 0.1, 2.0908970345692728, 101.84024427841676, 0.1, 716.10755548943928;
+  b.max_acceleration << 2756.0292204192788, 0.1, 0.1, 124.32985229842946, 10.556729942333291, 0.001,
+      239.62804889060536;
+  b.max_jerk << 87757090380.968201, 14883.904296623909, 1.4075214564970133, 64067.484799043879, 231.58257699885104,
+      0.1, 15848.931924611108;
+  Vector<7> amin;
+  amin << -1000000000, -0.0010495706390791196, -0.1, -251.18864315095772, -10.556729942333291, -0.001,
+      -239.62804889060536;
+  b.min_acceleration = amin;
+  detail::LineProblem<2> la;
+  detail::LineProblem<7> lb;
+  EXPECT_FALSE(detail::make_line<2>(a, la));
+  EXPECT_FALSE(detail::make_line<7>(b, lb));
+  auto ends_on_targets = [](const auto& in, auto& t) {
+    const Result r = calculate(in, t);
+    ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
+    if (r != Result::Finished) return;
+    for (int i = 0; i < in.axes(); ++i) {
+      const double p0 = in.current_position[i], pf = in.target_position[i];
+      EXPECT_NEAR(t.profile(i).end_state().position, pf,
+                  tolerance::scaled(tolerance::kPosition, std::fmax(std::fabs(p0), std::fabs(pf))))
+          << "axis " << i;
+    }
+  };
+  Trajectory<2> ta;
+  Trajectory<7> tb;
+  ends_on_targets(a, ta);
+  ends_on_targets(b, tb);
+}
+
+// Fuzzing (fuzz_sync crash-94f51ba9…; 1fc5243f, 4109aa58, 53303d3c, 589dc604 alike):
+// beyond the supported range (T* = 6.1e5 s on a 1-us grid) step 2's velocity pulse
+// lasted T - 1.1e-7 s, within its own 1e-9 band but 0.11 periods off the grid, and
+// calculate() answered Finished off the grid. A discrete answer is on the grid or
+// ErrorOutOfRange.
+TEST(SynchronizerTest, ADiscreteAnswerIsOnTheGridOrOutOfRange) {
+  Input<3> in;
+  in.synchronization = Synchronization::Time;
+  in.control_interface = ControlInterface::Velocity;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 1e-6;
+  in.current_position << -0.99902342259861143, 0.00097657740138856752, 1.0009765774013886;
+  in.current_velocity << 220130.91797804445, 219960.35146420696, 242912.67147842521;
+  in.current_acceleration << 291057.79702796612, 290832.27344309096, 321179.90366868954;
+  in.target_position = in.current_position;
+  in.target_velocity << -145528.89851398306, -145416.13672154548, -160589.95183434477;
+  in.target_acceleration = in.current_acceleration;
+  in.max_velocity = in.current_acceleration;
+  in.max_acceleration = in.current_acceleration;
+  in.max_jerk = in.current_acceleration;
+  in.min_velocity = Vector<3>(-in.current_acceleration);
+  Vector<3> amin;
+  amin << -1.0685052845120337, -1.0676773625505476, -1.1790868612809786;
+  in.min_acceleration = amin;
+  Trajectory<3> t;
+  Validation v;
+  const Result r = calculate(in, t, &v);
+  ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
+  if (r == Result::ErrorOutOfRange) {
+    EXPECT_EQ(v.field, Field::Duration);
+    return;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double periods = t.profile(i).duration() / in.control_period;
+    EXPECT_NEAR(periods, std::round(periods), 1e-3) << "axis " << i;
+  }
+}
+
 }  // namespace softmotion

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "softmotion/core/limits.hpp"
+#include "softmotion/core/tolerance.hpp"
 #include "softmotion/solver/solver.hpp"
 #include "softmotion/sync/input.hpp"
 
@@ -54,14 +55,27 @@ bool parallel(const Vector<N>& x, const Vector<N>& u, double offset = 0.0) noexc
 /// axis of u_i = 2.5e-6 whose displacement of 2.5e-7 was all off the line (bound
 /// 5e-6 against a real rounding of 1e-15), and the axis ended at 3.2e-14
 /// (fuzz_sync 3bdd5a5b; 7f63c25e: 3.4e-8 off line, taken within 1e-6).
+///
+/// And whatever rounding may reach axis i, its off-line part is where the line
+/// ends it away from its target, so it stays within half the axis's own end
+/// tolerance (tolerance::kPosition of max(1, |p0_i|, |pf_i|)); the other half is
+/// left to the line's own end error times u_i. Through W an axis at 1e7 lends
+/// 1e-12 of 2e7 to an axis of u_i = -9.5e-3 at 0: its off-line part of 4.2e-8
+/// (all of axis 0's displacement of -4.4e-6, taken as rounding) passed a bound of
+/// 1.9e-7 and the axis ended 4.2e-8 from its target, tolerance 1e-8 (fuzz_sync
+/// b0b3de0e; d9e3f145: 3.0e-5 off, an axis at -1.2e10 lending to one at 0). Real
+/// rounding stays inside the half: inside the range ε of the positions reaching an
+/// axis through W is at most 2.2e-16 * 2e6 sqrt(7) = 1.2e-9, against a half
+/// tolerance of at least 5e-9.
 template <int N>
 bool displacement_parallel(const Vector<N>& d, const Vector<N>& u, const Vector<N>& p0, const Vector<N>& pf) noexcept {
   const double n = d.norm(), s = d.dot(u);
   double w = 0;
   for (int j = 0; j < d.size(); ++j) w += (std::fabs(p0[j]) + std::fabs(pf[j])) * std::fabs(u[j]);
   for (int i = 0; i < d.size(); ++i) {
-    const double bound = kCollinearTolerance * (n + std::fabs(p0[i]) + std::fabs(pf[i]) + std::fabs(u[i]) * w);
-    if (!(std::fabs(d[i] - s * u[i]) <= bound)) return false;
+    const double rounding = kCollinearTolerance * (n + std::fabs(p0[i]) + std::fabs(pf[i]) + std::fabs(u[i]) * w);
+    const double end = 0.5 * tolerance::scaled(tolerance::kPosition, std::fmax(std::fabs(p0[i]), std::fabs(pf[i])));
+    if (!(std::fabs(d[i] - s * u[i]) <= std::fmin(rounding, end))) return false;
   }
   return true;
 }

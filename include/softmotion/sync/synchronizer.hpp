@@ -101,6 +101,18 @@ inline double next_multiple(double T, double dt) noexcept {
   return (k > 0 ? k : 0.0) * dt;
 }
 
+/// Whether a profile of duration `d`, solved for the multiple `T` of the control
+/// period `dt`, ends on the grid: within 1e-6 periods plus the rounding of its
+/// running sum of `phases` phases ((phases + 1) eps T / 2, Profile::append), the
+/// grid's promise (docs/reliability.md, the fuzz checker's test of T*). Inside the
+/// supported range step 2 lasts T to a few ulps; beyond it, T* = 6.1e5 s on a 1-us
+/// grid, step 2's velocity pulse lasted T - 1.1e-7 s (1.7e-13 of T, within its own
+/// 1e-9 band but 0.11 periods off the grid: fuzz_sync 94f51ba9). Asked only with
+/// discrete durations, once per synchronised axis at the end.
+inline bool on_grid(double d, double T, double dt, int phases) noexcept {
+  return std::fabs(d - T) <= 1e-6 * dt + (phases + 1) * 0.5 * std::numeric_limits<double>::epsilon() * T;
+}
+
 /// The straight line's profile of duration T (`line` holds its optimum, which does
 /// not last T), stepping T just past a set edge where step 2 refuses by rounding,
 /// as the time synchronisation does for an axis: next_feasible() returns the upper
@@ -357,7 +369,11 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
       }
       if (!detail::accepts(set, line.duration(), T, period)) return no_solution(Field::None, -1, T);
       if (!lasts(line.duration(), T)) {
-        const Result rl = detail::stretch_line(lp, set, line, T, period);
+        Result rl = detail::stretch_line(lp, set, line, T, period);
+        // (A stretched line off the grid: as for an axis below, on_grid.)
+        if (rl == Result::Finished && discrete && !detail::on_grid(line.duration(), T, period, line.phase_count())) {
+          rl = Result::ErrorOutOfRange;
+        }
         if (rl != Result::Finished) {
           const Result rn = no_solution(Field::None, -1, T);
           if (rn != Result::ErrorNoSolution || rl != Result::ErrorOutOfRange) return rn;
@@ -617,6 +633,15 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
       if (ri != Result::Finished) refused = i;
     }
     if (refused < 0) {
+      // A discrete T* is only as good as the profiles that last it (on_grid): a
+      // profile step 2 could not fit to the grid is beyond what double precision
+      // computes there, ErrorOutOfRange (no_solution: inside the range a bug).
+      for (int i = 0; i < n && discrete; ++i) {
+        const Profile& prof = Access::profile(traj, i);
+        if (detail::synchronised(in, i) && !detail::on_grid(prof.duration(), T, in.control_period, prof.phase_count())) {
+          return no_solution(Field::Duration, i, T);
+        }
+      }
       Access::finish(traj, std::fmax(T, longest), applied, norm_per_axis);
       return Result::Finished;
     }
