@@ -189,35 +189,45 @@ bool velocity_for_duration(const Problem1& q, double T, const Tolerances& tol, C
   Pulse fastest;
   velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, fastest);
   if (T < fastest.duration * (1 - 1e-12) - 1e-15) return false;
-  if (T <= fastest.duration * (1 + 1e-12) + 1e-15) {
-    // The pulse, and the rest of T (up to 1e-12 T) as a hold where it changes
-    // nothing the target asks for: at v0 before the pulse when a0 = 0, else at
-    // a_f after it, when the velocity it adds stays within the tolerance. Without
-    // it the answer fell short of T by up to 1e-12 T: 9.6e-7 s at T = 1e6 s, off a
-    // 1-ms grid that calculate() had put T on (fuzz_sync cd081195, 8bcde7ad,
-    // 90eaab7f). Only a duration past the fastest pulse pays.
-    const double rest = T - fastest.duration;
-    if (rest > 0) {
-      out.n = 0;
-      out.family = Family::Velocity;
-      if (q.a0 == 0) out.push(rest, 0.0);
-      for (int i = 0; i < 3; ++i) out.push(fastest.t[i], fastest.jerk[i]);
-      if (q.a0 != 0) out.push(rest, 0.0);
-      if (valid_velocity(out, q, T, tol)) return true;
-    }
+  // The fastest pulse lengthened by a hold of `rest`: before it at (v0, a0), inside
+  // it at its peak acceleration (its middle phase, a hold already), or after it at
+  // (vf, af).
+  enum class Hold { Before, Inside, After };
+  auto held_pulse = [&](double rest, Hold where) noexcept {
     out.n = 0;
     out.family = Family::Velocity;
-    for (int i = 0; i < 3; ++i) out.push(fastest.t[i], fastest.jerk[i]);
+    if (where == Hold::Before) out.push(rest, 0.0);
+    for (int i = 0; i < 3; ++i) out.push(fastest.t[i] + (where == Hold::Inside && i == 1 ? rest : 0.0), fastest.jerk[i]);
+    if (where == Hold::After) out.push(rest, 0.0);
+  };
+  // Where a cruise changes nothing the target asks for exactly: at v0 before the
+  // pulse when a0 = 0, else at a_f after it (valid when a_f = 0).
+  const Hold at_an_end = q.a0 == 0 ? Hold::Before : Hold::After;
+  if (T <= fastest.duration * (1 + 1e-12) + 1e-15) {
+    // The pulse, and the rest of T (up to 1e-12 T) as a hold where the velocity it
+    // adds stays within the tolerance: at an end, or else inside the pulse, whose
+    // peak may be far smaller than a_f. Without it the answer fell short of T by up
+    // to 1e-12 T: 9.6e-7 s at T = 1e6 s, off a 1-ms grid that calculate() had put T
+    // on (fuzz_sync cd081195, 8bcde7ad, 90eaab7f); and with a_f = a_max = 2.9e5
+    // after a brake to a_min = -1.07, whose pulse holds a_min for 5.4e5 s, the rest
+    // of 1.1e-7 s after it adds 0.031 to a velocity tolerance of 2.9e-3, and the
+    // pulse alone lasted 0.11 periods of 1 us short of a T = 6.1e5 s on that grid
+    // (fuzz_sync 94f51ba9; inside it adds 1.1e-7). Only a duration past the
+    // fastest pulse pays.
+    const double rest = T - fastest.duration;
+    if (rest > 0) {
+      held_pulse(rest, at_an_end);
+      if (valid_velocity(out, q, T, tol)) return true;
+      held_pulse(rest, Hold::Inside);
+      if (valid_velocity(out, q, T, tol)) return true;
+    }
+    held_pulse(0.0, Hold::Inside);
     return check_limits_and_integrate(out, q, tol);
   }
   if (reduced_jerk(q, T, tol, out)) return true;
   // Lengthen by a cruise at the end (af = 0) or at the start (a0 = 0).
   if (q.af == 0 || q.a0 == 0) {
-    out.n = 0;
-    out.family = Family::Velocity;
-    if (q.a0 == 0) out.push(T - fastest.duration, 0.0);
-    for (int i = 0; i < 3; ++i) out.push(fastest.t[i], fastest.jerk[i]);
-    if (q.a0 != 0) out.push(T - fastest.duration, 0.0);
+    held_pulse(T - fastest.duration, at_an_end);
     if (valid_velocity(out, q, T, tol)) return true;
   }
   if (free_hold(q, T, tol, out)) return true;

@@ -426,13 +426,13 @@ void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& 
   if (in.duration_discretization == DurationDiscretization::Continuous) {
     const double expected = line.next_feasible(std::fmax(line.t_min, in.minimum_duration));
     if (!close(T, expected)) finding("phase: T = " + number(T) + ", the line's next feasible is " + number(expected), what);
-  } else if (!(T >= in.minimum_duration * (1 - 1e-12) - 1e-9 * in.control_period)) {
+  } else if (!(T >= in.minimum_duration * (1 - 1e-12) - testing::grid_band(in.minimum_duration, in.control_period))) {
     // A discrete T is the next multiple of the period at or after the minimum
-    // duration, where a duration past a multiple by 1e-9 periods counts as that
-    // multiple (detail::next_multiple rounds T / dt, and the time checker's
-    // reference, sync_check.hpp, takes ceil(T / dt - 1e-9) alike): a minimum
-    // duration of 1e-300 s is 1e-298 periods of 10 ms, the multiple 0, and a line
-    // already at its target answered T = 0 (fuzz_sync ad5719c7).
+    // duration, where a duration past a multiple by the grid band counts as that
+    // multiple (testing::grid_band, sync_check.hpp, as the time checker's scan
+    // takes it): a minimum duration of 1e-300 s is 1e-298 periods of 10 ms, the
+    // multiple 0, and a line already at its target answered T = 0 (fuzz_sync
+    // ad5719c7).
     finding("phase: T below minimum_duration", what);
   }
   const int n = in.axes();

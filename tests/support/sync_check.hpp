@@ -66,6 +66,16 @@ DurationSet reference_set(const Input<N>& in, int i, bool norm_per_axis = false)
   return set;
 }
 
+/// How far past a multiple k dt of the control period a duration T may lie and
+/// still count as k dt: min(1e-9 max(1, T), 1e-7 dt), the band within which
+/// calculate() keeps an axis's optimum for a multiple (lasting_band), written out
+/// again here. An optimum one ulp past 100002 s is 1.5e-8 periods of 1 ms past it;
+/// the grid must take it as 100002 s, which every axis accepts (fuzz_sync
+/// ca3408a1: 1e-9 periods rounded it up to 100002.001 s).
+inline double grid_band(double T, double dt) {
+  return std::min(1e-9 * std::max(1.0, T), 1e-7 * dt);
+}
+
 // Independent reference for T*: the smallest common feasible duration is the
 // first of {max(T_i, minimum_duration)} ∪ {ends of blocked intervals} that every
 // synchronised axis accepts (the feasible sets only begin at such points).
@@ -364,7 +374,7 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
     constexpr int kMaxSteps = 4096;  // jumps + probes: 70 + 256 and their interleaving, with margin
     int probes = 0;
     bool stepped_past_refusal = false;  // beyond the range, step 2 refused a multiple the sets accept
-    double k = std::ceil(Tc / dt - 1e-9);
+    double k = std::ceil((Tc - grid_band(Tc, dt)) / dt);
     for (int step = 0; step < kMaxSteps && probes < kMaxStep2Probes && k * dt < T - 0.5 * dt; ++step) {
       const double c = k * dt;
       bool all = true;
@@ -387,7 +397,7 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       }
       if (!all) {
         if (!std::isfinite(next)) break;
-        k = std::max(k + 1, std::ceil(next / dt - 1e-9));
+        k = std::max(k + 1, std::ceil((next - grid_band(next, dt)) / dt));
         continue;
       }
       // Beyond the supported range a multiple the sets accept but some axis's step 2

@@ -1050,6 +1050,19 @@ TEST(SolverTest, VelocityDurationsJustPastTheFastestPulseLastT) {
   EXPECT_NEAR(prof.duration(), T, 4 * (std::nextafter(T, 2 * T) - T));
   EXPECT_NEAR(prof.end_state().velocity, 432.26756288830137, tolerance::scaled(tolerance::kVelocity, 432.26756288871542));
   EXPECT_NEAR(prof.end_state().acceleration, 0.00043226756288871542, tolerance::kAcceleration);
+  // Fuzzing (fuzz_sync 94f51ba9, beyond the supported range): a_f = a_max, so the
+  // rest after the pulse adds a_max rest = 0.031 to a tolerance of 2.9e-3, and the
+  // pulse alone lasted 1.1e-7 s short of T = 6.1e5 s (0.11 periods of 1 us). The
+  // pulse after the brake holds a_min = -1.07 for 5.4e5 s: the rest held there
+  // adds 1.1e-7.
+  const State fast{-0.99902342259861143, 220130.91797804445, 291057.79702796612};
+  const double A = 291057.79702796612;
+  const AxisLimits lf{A, -A, A, -1.0685052845120337, A};
+  const double Tf = 614615.35104699992;
+  Profile held;
+  ASSERT_EQ(solve_velocity_for_duration(fast, -145528.89851398306, A, lf, Tf, held), Result::Finished);
+  EXPECT_NEAR(held.duration(), Tf, 8 * (std::nextafter(Tf, 2 * Tf) - Tf));
+  EXPECT_NEAR(held.end_state().velocity, -145528.89851398306, tolerance::scaled(tolerance::kVelocity, A));
 }
 
 // Fuzzing (fuzz_step2): at T = 0.83 t_min the target (D = 0, p = -26375, where the

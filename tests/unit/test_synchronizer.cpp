@@ -1095,4 +1095,32 @@ TEST(SynchronizerTest, ADiscreteAnswerIsOnTheGridOrOutOfRange) {
   }
 }
 
+// Fuzzing (fuzz_sync crash-ca3408a1…, d75d0773… with norm limits): 7 resting axes
+// whose longest optimum lies one ulp past 100002 s, 1.5e-8 periods of 1 ms. The
+// grid rounded T / dt with 1e-9 periods and took 100002.001 s, while every axis
+// accepts 100002 s (that optimum within lasting_band, 1e-7 periods, of it).
+TEST(SynchronizerTest, AnOptimumAnUlpPastAMultipleTakesThatMultiple) {
+  const double r[7][11] = {
+      {0, 0, 0, 1687.2715011398341, 0, 0, 0.016872715011398341, -0.016872715011398341, 0.016872715011398341,
+       -0.016872715011398341, 0.016872715011398341},
+      {1, 0, 0, 1688.2715011398341, 0, 0, 0.016872715011398341, -0.016872715011398341, 0.016872715011398341,
+       -0.016872715011398341, 0.016872715011398341},
+      {2, 0, 0, 2, 0, 0, 0.1, -0.1, 0.1, -0.1, 0.1},
+      {3, 0, 0, 1661.9507770801131, 0, 0, 0.016589507770801131, -0.016589507770801131, 0.016589507770801131,
+       -0.016589507770801131, 0.016589507770801131},
+      {4, 0, 0, 5843.6045705505685, 0, 0, 0.058396045705505689, -0.058396045705505689, 0.058396045705505689,
+       -0.058396045705505689, 0.058396045705505689},
+      {5, 0, 0, 5, 0, 0, 0.1, -0.1, 0.1, -0.1, 0.1},
+      {6, 0, 0, 7585.7843334565177, 0, 0, 0.075797843334565185, -0.075797843334565185, 0.075797843334565185,
+       -0.075797843334565185, 0.075797843334565185}};
+  Input<7> in = input_from_rows(r);
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 0.001;
+  Trajectory<7> t;
+  ASSERT_EQ(calculate(in, t), Result::Finished);
+  EXPECT_GT(t.independent_min_durations()[3], 100002.0);  // the ulp past the multiple
+  EXPECT_NEAR(t.duration(), 100002.0, 1e-7);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(t.profile(i).duration(), 100002.0, 1e-7) << "axis " << i;
+}
+
 }  // namespace softmotion

@@ -93,11 +93,15 @@ inline void apply_norm_per_axis(AxisLimits& l, const NormLimits& nl, int axes) n
   l.max_jerk = std::fmin(l.max_jerk, nl.max_jerk * k);
 }
 
-/// Smallest k dt >= T, allowing T to exceed k dt by rounding (1e-9 relative).
+/// Smallest k dt >= T, allowing T to exceed k dt by lasting_band(T, dt) (at most
+/// 1e-7 periods): the band within which an optimum lasting T is kept for k dt, so
+/// that the two agree. With 1e-9 periods instead, an optimum one ulp past
+/// 100002 s (1.5e-8 periods of 1 ms) went to the next multiple, 100002.001 s,
+/// while 100002 s was common to every axis (fuzz_sync ca3408a1).
 /// k = 0 for T = 0: a motion already at its target lasts no period (the fuzzers'
 /// "smaller multiple 0 is common").
 inline double next_multiple(double T, double dt) noexcept {
-  const double k = std::ceil(T / dt - 1e-9);
+  const double k = std::ceil((T - lasting_band(T, dt)) / dt);
   return (k > 0 ? k : 0.0) * dt;
 }
 
