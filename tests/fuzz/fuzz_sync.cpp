@@ -322,7 +322,15 @@ bool lasts_beyond_range(const Input<N>& in) {
     Profile prof;
     DurationSet set;
     if (solve_min_time(lp.line, prof, &set) != Result::Finished) return out_of_range_allowed(lp.line);
-    return set.next_feasible(std::fmax(set.t_min, in.minimum_duration)) > longest;
+    double T = set.next_feasible(std::fmax(set.t_min, in.minimum_duration));
+    // A discrete line lasts at least the first multiple of the period from there
+    // on: a control period of 1e6 s makes a 0.1-s return to rest a motion of 1e6 s,
+    // beyond the range, which calculate() may refuse with ErrorOutOfRange on the
+    // duration (fuzz_sync 7bd3369d).
+    if (in.duration_discretization == DurationDiscretization::Discrete) {
+      T = std::ceil((T - testing::grid_band(T, in.control_period)) / in.control_period) * in.control_period;
+    }
+    return T > longest;
   }
   const bool norm_per_axis = in.synchronization == Synchronization::Phase && in.norm_limits;
   std::vector<DurationSet> sets;

@@ -67,13 +67,15 @@ DurationSet reference_set(const Input<N>& in, int i, bool norm_per_axis = false)
 }
 
 /// How far past a multiple k dt of the control period a duration T may lie and
-/// still count as k dt: min(1e-9 max(1, T), 1e-7 dt), the band within which
-/// calculate() keeps an axis's optimum for a multiple (lasting_band), written out
-/// again here. An optimum one ulp past 100002 s is 1.5e-8 periods of 1 ms past it;
-/// the grid must take it as 100002 s, which every axis accepts (fuzz_sync
-/// ca3408a1: 1e-9 periods rounded it up to 100002.001 s).
+/// still count as k dt: min(1e-9 max(1, T), 1e-7 dt) but at least 2 eps T, the
+/// band within which calculate() keeps an axis's optimum for a multiple
+/// (lasting_band), written out again here. An optimum one ulp past 100002 s is
+/// 1.5e-8 periods of 1 ms past it; the grid must take it as 100002 s, which every
+/// axis accepts (fuzz_sync ca3408a1: 1e-9 periods rounded it up to 100002.001 s);
+/// with a period of 1 us the ulp (1.5e-11 s) exceeds 1e-7 periods, hence the floor
+/// of 2 eps T (1bdb213d).
 inline double grid_band(double T, double dt) {
-  return std::min(1e-9 * std::max(1.0, T), 1e-7 * dt);
+  return std::max(std::min(1e-9 * std::max(1.0, T), 1e-7 * dt), 2 * std::numeric_limits<double>::epsilon() * T);
 }
 
 // Independent reference for T*: the smallest common feasible duration is the

@@ -1095,7 +1095,7 @@ TEST(SynchronizerTest, ADiscreteAnswerIsOnTheGridOrOutOfRange) {
   }
 }
 
-// Fuzzing (fuzz_sync crash-ca3408a1…, d75d0773… with norm limits): 7 resting axes
+// Fuzzing (fuzz_sync crash-ca3408a1…, d75d0773… with norm limits, 1bdb213d): 7 resting axes
 // whose longest optimum lies one ulp past 100002 s, 1.5e-8 periods of 1 ms. The
 // grid rounded T / dt with 1e-9 periods and took 100002.001 s, while every axis
 // accepts 100002 s (that optimum within lasting_band, 1e-7 periods, of it).
@@ -1121,6 +1121,12 @@ TEST(SynchronizerTest, AnOptimumAnUlpPastAMultipleTakesThatMultiple) {
   EXPECT_GT(t.independent_min_durations()[3], 100002.0);  // the ulp past the multiple
   EXPECT_NEAR(t.duration(), 100002.0, 1e-7);
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(t.profile(i).duration(), 100002.0, 1e-7) << "axis " << i;
+  // (fuzz_sync 1bdb213d) With a period of 1 us, 1e-7 periods is 1e-13 s, below the
+  // ulp of 1.5e-11 s: the band's floor of 2 eps T keeps the optimum for 100002 s.
+  in.control_period = 1e-6;
+  ASSERT_EQ(calculate(in, t), Result::Finished);
+  EXPECT_NEAR(t.duration(), 100002.0, 1e-10);
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(t.profile(i).duration(), 100002.0, 1e-10) << "axis " << i;
 }
 
 }  // namespace softmotion

@@ -47,10 +47,16 @@ bool synchronised(const Input<N>& in, int i) noexcept {
 /// lasting T: 1e-9 relative, but with durations discrete (`period` > 0) never more
 /// than 1e-7 of a control period: at T = 1567 s and a period of 1e-6 s, 1e-9 T is
 /// 1.5 periods, and an optimum kept for T left the trajectory off the grid
-/// (fuzzing). `period` 0: continuous durations.
+/// (fuzzing). `period` 0: continuous durations. Never less than 2 eps T (one or
+/// two ulps of T, what the running sum of a profile's phases rounds by): at
+/// T = 1e5 s a period of 1e-6 s gives 1e-13 s, below an ulp of T (1.5e-11 s), and
+/// an optimum one ulp past 100002 s counted as not lasting it, so the grid took
+/// 100002.000001 s where 100002 s was common (fuzz_sync 1bdb213d).
 inline double lasting_band(double T, double period) noexcept {
   const double rel = 1e-9 * (T > 1 ? T : 1);
-  return period > 0 && 1e-7 * period < rel ? 1e-7 * period : rel;
+  const double band = period > 0 && 1e-7 * period < rel ? 1e-7 * period : rel;
+  const double ulps = 2 * std::numeric_limits<double>::epsilon() * T;
+  return band > ulps ? band : ulps;
 }
 
 /// Axis accepts duration T: inside its set, or within rounding of its own optimum
@@ -94,7 +100,7 @@ inline void apply_norm_per_axis(AxisLimits& l, const NormLimits& nl, int axes) n
 }
 
 /// Smallest k dt >= T, allowing T to exceed k dt by lasting_band(T, dt) (at most
-/// 1e-7 periods): the band within which an optimum lasting T is kept for k dt, so
+/// 1e-7 periods, or 2 eps T where that is more): the band within which an optimum lasting T is kept for k dt, so
 /// that the two agree. With 1e-9 periods instead, an optimum one ulp past
 /// 100002 s (1.5e-8 periods of 1 ms) went to the next multiple, 100002.001 s,
 /// while 100002 s was common to every axis (fuzz_sync ca3408a1).
