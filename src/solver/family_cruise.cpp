@@ -28,6 +28,13 @@ double cruise_level(const Problem1& q, double V, double v_limit) noexcept {
   const double target = s * (q.j * (q.vf - V) - 0.5 * q.af * std::fabs(q.af));
   const double beyond = start > target ? start : target;  // j times the excess over V
   if (!(beyond > 0) || beyond > q.j * v_limit) return V;
+  // Not below a forward-only axis's v_min = 0: the start's (or target's) dip
+  // beyond it is a moment's, a cruise there moves the axis backwards for the
+  // whole cruise. Held at -a0²/(2j) = -1.9e-8 (within the limit tolerance 5e-7
+  // of v_max = 1e6), the lower extremal of T = 2501 s ended 4.9e-5 behind the
+  // start, and step 2 crept 2.9e-7 backwards to a target step 1 rightly called
+  // unreachable (fuzz_step2 e08650f5). At V = 0 the pulses turn back to rest.
+  if (V == 0) return V;
   return V + s * (beyond / q.j);
 }
 

@@ -1123,5 +1123,25 @@ TEST(SolverTest, ForwardOnlyStopAndGoIsInTheDurationSet) {
   }
 }
 
+// Fuzzing (fuzz_step2 e08650f5): a forward-only axis at rest whose start
+// acceleration -6.1 against a jerk of 9.6e8 dips it to v = -a0²/(2j) = -1.9e-8,
+// within the limit tolerance (5e-7 of v_max = 1e6), and a target 2.9e-7 behind it.
+// Step 1 rightly says ErrorPositionUnreachable; step 2's lower extremal cruised at
+// the dip's -1.9e-8 for all of T = 2501 s, 4.9e-5 backwards, and step 2 answered a
+// profile creeping back to the target.
+TEST(SolverTest, AForwardOnlyAxisDoesNotCruiseBackwardsWithinTheLimitTolerance) {
+  const AxisProblem p{{4.9406564584124654e-324, 0, -6.1016722566176158},
+                      {-2.9226825284246333e-07, 0, 0},
+                      {1000000, -0.0, 7.3592662569463236, -7.3592662569463236, 957906140.40506756}};
+  Profile opt, prof;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, opt, &ds), Result::ErrorPositionUnreachable);
+  for (double T : {1.0, 100.0, 2501.038147554742, 9000.0}) {
+    const Result r = solve_for_duration(p, T, prof);
+    EXPECT_TRUE(r == Result::ErrorDurationInfeasible || r == Result::ErrorPositionUnreachable)
+        << T << ": " << to_string(r);
+  }
+}
+
 }  // namespace
 }  // namespace softmotion
