@@ -157,6 +157,12 @@ bool wait_at_rest(const Prepared& pr, double T, Profile& profile) noexcept;
 /// True when a valid profile of duration T (after the brake) reaches the target.
 bool feasible_after_brake(const Prepared& pr, double T) noexcept;
 
+/// True when the duration set step 1 builds (fill_duration_set: each gap between
+/// breakpoints decided by its midpoint) contains T (after the brake): T is a
+/// breakpoint or lies in a feasible gap. Enumerates every extremal; for step 2's
+/// rare refusals only.
+bool duration_set_contains_after_brake(const Prepared& pr, double T) noexcept;
+
 /// Step 1 after the brake: every valid extremal candidate, sorted by duration,
 /// near-duplicates removed. Returns the count (0: no closed-form candidate).
 /// `best_only`: only the shortest candidate is wanted; it is left alone in the list.

@@ -254,6 +254,14 @@ int blocked_stretch(const Prepared& pr, const CandidateList& list, double T, Int
 }
 
 }  // namespace
+
+bool duration_set_contains_after_brake(const Prepared& pr, double T) noexcept {
+  CandidateList list;
+  if (sorted_candidates(pr, list, Types::Both, false) == 0) return false;
+  Interval stretch;
+  return blocked_stretch(pr, list, T, stretch) == 0;
+}
+
 }  // namespace detail
 
 namespace detail {

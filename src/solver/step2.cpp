@@ -86,6 +86,33 @@ bool blend(const Prepared& pr, const Candidate& lo, const Candidate& hi, Profile
   return true;
 }
 
+// A target beyond the strict band of the reachable positions at T (strict_position)
+// but within the position tolerance of the extremal `c` nearest it. The strict band
+// keeps durations shorter than the optimum of a tiny motion out; the duration set
+// decides each gap between its breakpoints by the gap's midpoint, and where the
+// extremal's distance to the target crosses the band inside a gap the two disagree.
+// Fuzzing (fuzz_step2 25b1ffa7): D lies 1.33e-12 short of the critical length (the
+// displacement of the pulse to v_f = v_max), within tol.p = 4.5e-5, so the optimum
+// of 0.12836921198 s is that pulse; the exact type 2 optimum, a dip of j tau² into
+// the lower extremal, takes 1.7e-7 s longer. Just past the pulse the lower extremal
+// ends 1.33e-12 beyond D against a band of 1.03e-12, and only from 8e-8 s on within
+// it, while the gap's midpoint, 8.5e-8 s on, ends 1.00e-12 beyond: the set took the
+// whole gap, step 2 refused its first half. Here the extremal answers T when the set
+// contains T. Out of line: only such refusals enumerate the extremals for the set.
+#if defined(__GNUC__) || defined(__clang__)
+__attribute__((noinline))
+#endif
+Result extremal_within_tolerance(const Prepared& pr, double T, const Candidate& c, Profile& profile) noexcept {
+  if (!(std::fabs(pr.q.D - c.end_p) <= pr.tol.p) || !duration_set_contains_after_brake(pr, T)) {
+    return Result::ErrorDurationInfeasible;
+  }
+  Profile built;  // (aside: a refusal leaves the caller's profile untouched)
+  build_profile(pr, c, built);
+  if (!reaches_target(pr, built)) return Result::ErrorDurationInfeasible;
+  profile = built;
+  return Result::Finished;
+}
+
 bool is_rest_to_rest(const Problem1& q) noexcept { return q.v0 == 0 && q.a0 == 0 && q.vf == 0 && q.af == 0; }
 
 // Step 2 by the profile shapes (closed forms, the slowing velocity motion, the blend).
@@ -142,7 +169,8 @@ Result shaped_profile_for_duration(const Prepared& pr, double T, Profile& profil
   Candidate lo, hi;
   if (!reachable_range(pr, T, lo, hi)) return Result::ErrorDurationInfeasible;
   const double strict = strict_position(q, pr.tol, T);
-  if (q.D < lo.end_p - strict || q.D > hi.end_p + strict) return Result::ErrorDurationInfeasible;
+  if (q.D < lo.end_p - strict) return extremal_within_tolerance(pr, T, lo, profile);
+  if (q.D > hi.end_p + strict) return extremal_within_tolerance(pr, T, hi, profile);
   if (std::fabs(q.D - lo.end_p) <= pr.tol.p) {
     build_profile(pr, lo, profile);
     return Result::Finished;

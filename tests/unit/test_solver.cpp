@@ -1143,5 +1143,30 @@ TEST(SolverTest, AForwardOnlyAxisDoesNotCruiseBackwardsWithinTheLimitTolerance) 
   }
 }
 
+// Fuzzing (fuzz_step2 25b1ffa7): D lies 1.33e-12 short of the critical length, the
+// displacement of the pulse to v_f = v_max, within tol.p = 4.5e-5, so the optimum is
+// that pulse. For 8e-8 s past it step 2's lower extremal ended 1.33e-12 beyond D,
+// beyond the strict band of 1.03e-12, and step 2 refused durations the duration set
+// contains (its gap's midpoint ends within the band). Durations before the optimum
+// stay refused.
+TEST(SolverTest, AnExtremalWithinThePositionToleranceAnswersWhereTheSetContainsT) {
+  const AxisProblem p{{4500.4297448333627, 2.5013180517327564e-08, 0},
+                      {4502.0352059710449, 25.013180517327562, 0},
+                      {25.013180517327562, -33.501399011651785, 366.44092212571854, -366.44092212571854,
+                       6096.2310353487674}};
+  Profile opt, prof;
+  DurationSet ds;
+  ASSERT_EQ(solve_min_time(p, opt, &ds), Result::Finished);
+  const double t_min = ds.t_min;
+  for (double T : {t_min, 0.12836921457755737, t_min + 3e-8, t_min + 6e-8, t_min + 1e-7}) {
+    ASSERT_TRUE(ds.contains(T)) << T;
+    const Result r = solve_for_duration(p, T, prof);
+    ASSERT_EQ(r, Result::Finished) << T;
+    EXPECT_TRUE(testing::ProfileIsValid(prof, p)) << T;
+    EXPECT_NEAR(prof.duration(), T, 1e-12) << T;
+  }
+  EXPECT_NE(solve_for_duration(p, t_min * (1 - 1e-6), prof), Result::Finished);
+}
+
 }  // namespace
 }  // namespace softmotion
