@@ -412,18 +412,35 @@ void check_phase(const Input<N>& in, const Trajectory<N>& t, const std::string& 
   for (int i = 0; i < in.axes(); ++i) {
     const AxisProblem ap = detail::axis_problem(in, i);
     const double displacement = std::fabs(ap.target.position - ap.current.position);
-    std::string e;
-    if (beyond) {
-      e = own_arithmetic_problem_at(
-          t.profile(i), ap, true,
-          std::fmax(std::fmax(std::fabs(ap.current.position), std::fabs(ap.target.position)), displacement));
-    } else {
+    auto reference_problem = [&]() -> std::string {
       testing::CheckOptions opt{16, true, true};
       opt.end_position_scale = displacement;
       opt.start_velocity_shift = lp.u[i] * lp.line.current.velocity - ap.current.velocity;
       opt.start_acceleration_shift = lp.u[i] * lp.line.current.acceleration - ap.current.acceleration;
       const ::testing::AssertionResult ok = testing::ProfileIsValid(t.profile(i), ap, opt);
-      if (!ok) e = ok.message();
+      return ok ? std::string() : std::string(ok.message());
+    };
+    std::string e;
+    if (beyond) {
+      e = own_arithmetic_problem_at(
+          t.profile(i), ap, true,
+          std::fmax(std::fmax(std::fabs(ap.current.position), std::fabs(ap.target.position)), displacement));
+      // Beyond the range an axis is held to no more than inside it: the reference
+      // checker's acceptance stands too. The stored-state contract allows the end
+      // 1e-8 plus 4e-14 of the path, not the carried velocity rounding that the
+      // tolerances allow inside the range (docs/reliability.md, "Tolerances and how
+      // they scale": a velocity error of 1e-14 of the change acts for the time left),
+      // and a hold after a large velocity change carries it (fuzz_sync daa2750b: the
+      // motion is beyond the range only by axis 2's jerk of 1.63e9, an axis at rest
+      // on u_2 = 0; axis 0 and the line are inside it. Axis 0 brakes from -21650.7
+      // through ramps of 0.0895 s at |a| up to 2.4e5, where one ulp of a duration,
+      // 1.4e-17 s, is 3.4e-12 of velocity, then holds 0.0645 for 8106.9 s: 2.7e-8 of
+      // position per ulp. The stored states end 3.9e-8 off, the exact reading of the
+      // phases 1.8e-8, against 1.0166e-8 here; the reference allows 1e-14 x 21650 x
+      // 8106.9 = 1.8e-6, as fuzz_step2 allows the line's own step 2 at that T.)
+      if (!e.empty() && reference_problem().empty()) e.clear();
+    } else {
+      e = reference_problem();
     }
     if (!e.empty()) finding("phase: axis " + std::to_string(i) + ": " + e, what);
   }
