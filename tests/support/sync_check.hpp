@@ -315,7 +315,23 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       // a start at v = v_max = 5.2e5 (fuzzing).
       const bool stepped = d > expected && d - expected <= 5e-9 * (1 + expected) && beyond_at(i, d) &&
                            !step2_finishes(i, expected);
-      if (!close(d, expected) && !stepped) {
+      // And beyond it the set may block durations step 2 answers (fuzz_step2 holds the
+      // two to agree only inside it): calculate() takes the minimum duration itself
+      // when step 2 finishes there without asking the set, and no axis can last less,
+      // so that answer (valid: all_axes_valid above) is the earliest there is. The set
+      // is conservative, not the answer: fuzz_sync 9431a566, axis 5 starts at
+      // a0 = a_min = -1.1946992082066698e-3, which is the acceleration tolerance
+      // 1e-10 x a_max = 1e-10 x 1.19e7 to the last digit. Holding a_min (step 2's
+      // lower extremal) stays within the end tolerances until its drift
+      // |a0| T^2 / 2 reaches tol_p = 5e-8, T = 9.149e-3 s, and step 2 answers every
+      // duration up to there; the set's hold test keeps 1e-6 of each bound as margin
+      // (hold_for, src/solver/prepared.cpp), never holds that start, and blocks
+      // (0, 0.28) s, 0.28 s being the first motion that brakes and comes back.
+      // minimum_duration was 2.12e-3 s. (Inside the range |a_min| >= 1e-3 exceeds the
+      // acceleration tolerance, at most 1e-10 x 1e6 = 1e-4.)
+      const bool at_minimum = d < expected && close(d, in.minimum_duration) && beyond_at(i, d) &&
+                              step2_finishes(i, in.minimum_duration);
+      if (!close(d, expected) && !stepped && !at_minimum) {
         std::snprintf(buf, sizeof buf, "axis %d lasts %.17g, expected %.17g", i, d, expected);
         return fail(buf);
       }
