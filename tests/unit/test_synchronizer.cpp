@@ -1129,4 +1129,33 @@ TEST(SynchronizerTest, AnOptimumAnUlpPastAMultipleTakesThatMultiple) {
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(t.profile(i).duration(), 100002.0, 1e-10) << "axis " << i;
 }
 
+// Fuzzing (fuzz_sync crash-c532d160…): a line whose start is its target, moving
+// (its set: 0 to 3.5e-13 s, then blocked for good), with a minimum duration of
+// 0.078 s on a 1-ms grid. next_feasible() gives inf, whose band is inf too, and
+// next_multiple's inf - inf made T = 0: Finished below the minimum duration.
+TEST(SynchronizerTest, NoFeasibleDurationLeftIsNotTheMultipleZero) {
+  const double r[3][11] = {
+      {-6.7212644069646643, 16605.918497264465, -1.2791423781433748, -6.7212644069646892, 16605.918497264465,
+       -1.2791423781433748, 551031.55628215685, 0, 551031.55628215685, -551031.55628215685, 551031.55628215685},
+      {-5.7212644069646643, 16605.918497264465, -1.2791423781433748, -5.7212644069646892, 16605.918497264465,
+       -1.2791423781433748, 551031.55628215685, -551031.55628215685, 955.18386213083454, -955.18386213083454,
+       564.25616180340228},
+      {-4.7212644069646643, 16605.918497264465, -1.2791423781433748, -4.7212644069646892, 16605.918497264465,
+       -1.2791423781433748, 551031.55628215685, 0, 551031.55628215685, -551031.55628215685, 551031.55628215685}};
+  Input<3> in = input_from_rows(r);
+  in.synchronization = Synchronization::Phase;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 0.001;
+  in.minimum_duration = 0.077785382821766932;
+  EXPECT_EQ(detail::next_multiple(std::numeric_limits<double>::infinity(), 0.001),
+            std::numeric_limits<double>::infinity());
+  Trajectory<3> t;
+  const Result res = calculate(in, t);
+  if (res == Result::Finished) {
+    EXPECT_GE(t.duration(), in.minimum_duration - 1e-10);
+  } else {
+    EXPECT_EQ(res, Result::ErrorNoCommonDuration);  // forward-only axes 0 and 2
+  }
+}
+
 }  // namespace softmotion

@@ -107,6 +107,10 @@ inline void apply_norm_per_axis(AxisLimits& l, const NormLimits& nl, int axes) n
 /// k = 0 for T = 0: a motion already at its target lasts no period (the fuzzers'
 /// "smaller multiple 0 is common").
 inline double next_multiple(double T, double dt) noexcept {
+  // (T = inf, no feasible duration left, stays inf: its band is inf too, and
+  // inf - inf made k NaN, T = 0, a line whose set ends at 3.5e-13 s answered T = 0
+  // for a minimum duration of 0.078 s: fuzz_sync c532d160.)
+  if (!(T < std::numeric_limits<double>::infinity())) return T;
   const double k = std::ceil((T - lasting_band(T, dt)) / dt);
   return (k > 0 ? k : 0.0) * dt;
 }
