@@ -306,7 +306,14 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   if (in.synchronization == Synchronization::None) {
     for (int i = 0; i < axes; ++i) {
       const double own = t.independent_min_durations()[i];
-      const double expected = in.minimum_duration > own ? sets[static_cast<std::size_t>(i)].next_feasible(in.minimum_duration) : own;
+      // An optimum within the band of the minimum duration lasts it: calculate()
+      // keeps an optimum for a duration within lasting_band, 1e-9 max(1, T), the
+      // `close` above. A start moving at -7e8 at its target (beyond the range) has
+      // the optimum 0 and a set blocked from 1.4e-17 s (its drift's end within the
+      // tolerance) to 4.3e15 s; a minimum duration of 1e-15 s is the optimum, not
+      // 4.3e15 s (fuzz_sync 2bc1cccc).
+      const bool stretched = in.minimum_duration > own && !close(own, in.minimum_duration);
+      const double expected = stretched ? sets[static_cast<std::size_t>(i)].next_feasible(in.minimum_duration) : own;
       const double d = t.profile(i).duration();
       // Beyond the supported range the set and step 2 may disagree near an edge
       // (fuzz_step2 compares them only inside it). Where step 2 refuses the set's next
