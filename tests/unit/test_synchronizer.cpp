@@ -1158,4 +1158,59 @@ TEST(SynchronizerTest, NoFeasibleDurationLeftIsNotTheMultipleZero) {
   }
 }
 
+// Fuzzing (fuzz_sync crash-6b6def0e…): the direction of a displacement of -663002
+// gives the axis at rest u_1 = -2.8e-14, and the norm test took the target
+// velocity of 4.4e8 as parallel (its off-line part 1.2e-5 within 1e-12 of the
+// norm): the line ended axis 1 at -1.2e-5 against a velocity tolerance of 1e-8.
+TEST(SynchronizerTest, ALineIsNotTakenWhereATargetVelocityIsOffItByMoreThanHalfAnAxissTolerance) {
+  const double r[2][11] = {
+      {1.0000000000000001e-15, -199337316.99349806, -323980.47161238175, -663002.58375263214, 436018038.07961369,
+       48080.032955238712, 436019193.92439818, -436019193.92439818, 312653.79636054463, -439958.70727618475,
+       999999.99999999988},
+      {0.078004330764679233, 0, 0, 0.078004349410788945, 0, 0, 0.43995870727618475, -0.71981572856638387, 1,
+       -6.708524237739149, 0.14735607586136346}};
+  Input<2> in = input_from_rows(r);
+  in.synchronization = Synchronization::Phase;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 0.01;
+  in.minimum_duration = 889.24126506303674;
+  detail::LineProblem<2> lp;
+  EXPECT_FALSE(detail::make_line<2>(in, lp));
+  Trajectory<2> t;
+  const Result res = calculate(in, t);
+  ASSERT_TRUE(res == Result::Finished || res == Result::ErrorOutOfRange) << to_string(res);
+  if (res == Result::Finished) {
+    EXPECT_NEAR(t.profile(1).end_state().velocity, 0.0, tolerance::scaled(tolerance::kVelocity, 0.72));
+  }
+}
+
+// Fuzzing (fuzz_sync crash-96f395c2…, beyond the range): axis 4's set is its
+// isolated optimum 72446.384437 s, then blocked to 5e13 s; a step-2 refusal there
+// (axes at 1e12) stepped T past it, and calculate() reported ErrorNoCommonDuration
+// where the scan of the sets finds 72446 s. After such a refusal beyond the range
+// the answer is ErrorOutOfRange.
+TEST(SynchronizerTest, NoCommonDurationAfterARefusalBeyondTheRangeIsOutOfRange) {
+  const double r[7][11] = {
+      {-1000000000000, 8131.1646646880918, -4.9478104375606123e-05, -999999999999.99988, 8131.1646646880918, -4.9478104375606123e-05,
+       30491.867492580346, 0, 0.00010602450937629883, -0.00010602450937629883, 0.034145488738336019},
+      {-1000000000000, 91.054636635562716, -159.34561411223476, -999990000000, 245.41923491902671, 245.0440956515879,
+       341.45488738336019, 0, 341.45488738336019, -341.45488738336019, 341.45488738336019},
+      {0, 2.0671897997994484, 2.0641176084237678, 10, 2.0641176084237673, 2.0641176084237678,
+       2.8762294543609879, -2.8762294543609874, 2.8762294543609879, -2.8762294543609879, 409.0389886093306},
+      {0, 20641.176084237675, 20641.176084237679, 100000, 20641.176084237675, 20641.176084237679,
+       28762.294543609878, -28762.294543609874, 28762.294543609878, -29406.051480523995, 4090389.8860933059},
+      {0, -296.61847282518409, -0.00046666666666666666, -18864744.493504729, -224.17341044149271, -0.00046666666666666666,
+       9.9999999999999995e-07, -305.69101460203552, 0.001, -0.001, 0.0016270981390993536},
+      {-1000000000000, 91.054636635562716, -159.34561411223476, -999999999999.99988, 91.054636635562716, -159.34561411223476,
+       341.45488738336019, 0, 341.45488738336019, -341.45488738336019, 341.45488738336019},
+      {12275.420917374531, 0, 341.45488738336019, 12275.420917374531, 0, 0,
+       341.45488738336019, -341.45488738336019, 341.45488738336019, -341.45488738336002, 1.0820348411685234}};
+  Input<7> in = input_from_rows(r);
+  in.synchronization = Synchronization::TimeIfNecessary;
+  Trajectory<7> t;
+  Validation v;
+  const Result res = calculate(in, t, &v);
+  EXPECT_TRUE(res == Result::Finished || res == Result::ErrorOutOfRange) << to_string(res) << " " << describe(v);
+}
+
 }  // namespace softmotion

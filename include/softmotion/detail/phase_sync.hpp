@@ -80,6 +80,25 @@ bool displacement_parallel(const Vector<N>& d, const Vector<N>& u, const Vector<
   return true;
 }
 
+/// A target velocity or acceleration `x` whose off-line part on each axis, exactly
+/// where the line ends that axis away from its target, stays within half the
+/// axis's end tolerance `tol` (kVelocity or kAcceleration) of max(limit_i, -min_i),
+/// as displacement_parallel holds the positions. The norm test (parallel) alone
+/// took an axis at rest with u_1 = -2.8e-14 (the direction of a displacement of
+/// -663002) along a target velocity of 4.4e8: off by 1.2e-5 on that axis, within
+/// 1e-12 of the vector's norm, against a tolerance of 1e-8 (fuzz_sync 6b6def0e).
+template <int N>
+bool end_parallel(const Vector<N>& x, const Vector<N>& u, const Vector<N>& hi, const Vector<N>* lo,
+                  double tol) noexcept {
+  const double s = x.dot(u);
+  if (s == 0 && x.isZero(0)) return true;
+  for (int i = 0; i < x.size(); ++i) {
+    const double scale = lo ? std::fmax(hi[i], -(*lo)[i]) : hi[i];
+    if (!(std::fabs(x[i] - s * u[i]) <= 0.5 * tolerance::scaled(tol, scale))) return false;
+  }
+  return true;
+}
+
 /// Build the 1-D problem along the line, or return false when the data are not
 /// collinear (or every vector is zero: nothing to move).
 template <int N>
@@ -119,6 +138,12 @@ bool make_line(const Input<N>& in, LineProblem<N>& out) noexcept {
     if (!parallel<N>(*c, out.u, c == &d ? position_scale : 0.0)) return false;
   }
   if (!displacement_parallel<N>(d, out.u, in.current_position, in.target_position)) return false;
+  const Vector<N>* v_lo = in.min_velocity ? &*in.min_velocity : nullptr;
+  const Vector<N>* a_lo = in.min_acceleration ? &*in.min_acceleration : nullptr;
+  if (!end_parallel<N>(in.target_velocity, out.u, in.max_velocity, v_lo, tolerance::kVelocity) ||
+      !end_parallel<N>(in.target_acceleration, out.u, in.max_acceleration, a_lo, tolerance::kAcceleration)) {
+    return false;
+  }
   AxisProblem& p = out.line;
   p.current = State{0.0, in.current_velocity.dot(out.u), in.current_acceleration.dot(out.u)};
   p.target = State{d.dot(out.u), in.target_velocity.dot(out.u), in.target_acceleration.dot(out.u)};

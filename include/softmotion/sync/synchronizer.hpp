@@ -561,6 +561,21 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
     Access::order(traj, j) = k;
   }
   int bumps = 0;
+  // No common duration left after step 2 refused a duration the sets accepted
+  // (a bump past it): beyond the supported range that refusal is double
+  // precision's, not the motion's, and the duration stepped over may have been the
+  // common one: axis 4's set is the isolated optimum 72446.384437 s, then blocked to
+  // 5e13 s, and a refusal there (an axis at 1e12) pushed T past it (fuzz_sync
+  // 96f395c2). ErrorOutOfRange on the first synchronised axis beyond the range, as
+  // for a refusal no step explains; else ErrorNoCommonDuration.
+  auto no_common_duration = [&](Field f, int axis, double at) noexcept {
+    for (int i = 0; i < n && bumps > 0; ++i) {
+      if (detail::synchronised(in, i) && detail::beyond_supported_range(problem_of(i), 0)) {
+        return fail(Result::ErrorOutOfRange, Field::TargetPosition, i, in.target_position[i]);
+      }
+    }
+    return fail(Result::ErrorNoCommonDuration, f, axis, at);
+  };
   for (int round = 0; round < n + 8; ++round) {
     for (int it = 0; it < 8 * n + 8; ++it) {
       if (discrete) T = detail::next_multiple(T, in.control_period);
@@ -575,7 +590,7 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
       }
       if (all || !std::isfinite(T)) break;
     }
-    if (!std::isfinite(T)) return fail(Result::ErrorNoCommonDuration, Field::None, -1, T);
+    if (!std::isfinite(T)) return no_common_duration(Field::None, -1, T);
     // A profile of exactly T for every synchronised axis not already optimal at T.
     int refused = -1;
     bool refused_by_set = false;
@@ -600,7 +615,7 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
             return fail(Result::ErrorOutOfRange, f, a, f == Field::MinVelocity ? l.min_velocity : l.max_velocity);
           }
         }
-        return fail(Result::ErrorNoCommonDuration, Field::Duration, i, T);
+        return no_common_duration(Field::Duration, i, T);
       }
       Result ri;
       if (kept(i) && !traj.has_duration_set(i) && !lasts(Access::min_durations(traj)[i], T)) {
