@@ -323,12 +323,22 @@ bool lasts_beyond_range(const Input<N>& in) {
     DurationSet set;
     if (solve_min_time(lp.line, prof, &set) != Result::Finished) return out_of_range_allowed(lp.line);
     double T = set.next_feasible(std::fmax(set.t_min, in.minimum_duration));
-    // A discrete line lasts at least the first multiple of the period from there
-    // on: a control period of 1e6 s makes a 0.1-s return to rest a motion of 1e6 s,
-    // beyond the range, which calculate() may refuse with ErrorOutOfRange on the
-    // duration (fuzz_sync 7bd3369d).
+    // A discrete line lasts the first multiple of the period from there on that its
+    // set accepts: a control period of 1e6 s makes a 0.1-s return to rest a motion
+    // of 1e6 s (fuzz_sync 7bd3369d), and a line whose set is its optimum of 0.0275 s
+    // and then blocked to 845664.46 s, on a 1-s grid, lasts 845665 s (7b25b3e2):
+    // both beyond the range, where calculate() may refuse with ErrorOutOfRange on
+    // the duration. A multiple the set refuses jumps to its next feasible duration,
+    // as the per-axis scan below does.
     if (in.duration_discretization == DurationDiscretization::Discrete) {
-      T = std::ceil((T - testing::grid_band(T, in.control_period)) / in.control_period) * in.control_period;
+      const double dt = in.control_period;
+      auto multiple = [dt](double x) {
+        return std::isfinite(x) ? std::ceil((x - testing::grid_band(x, dt)) / dt) * dt : x;
+      };
+      T = multiple(T);
+      for (int step = 0; step < 64 && T <= longest && !detail::accepts(set, set.t_min, T, dt); ++step) {
+        T = multiple(set.next_feasible(T));
+      }
     }
     return T > longest;
   }
