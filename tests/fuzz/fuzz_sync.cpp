@@ -306,6 +306,26 @@ bool phase_beyond_range(const Input<N>& in, const detail::LineProblem<N>& lp, do
   return false;
 }
 
+/// The first multiple of the period `dt` from `from` on that every set `sets[i]`,
+/// i in `synced`, accepts (with the discrete band, as the checker's scan:
+/// sync_check.hpp), or the first one past `longest`: a multiple some set refuses
+/// jumps to that set's next feasible duration, so each step passes a blocked
+/// interval. inf when a set has no feasible duration left.
+inline double first_common_multiple(double from, double dt, double longest, const std::vector<DurationSet>& sets,
+                                    const std::vector<int>& synced) {
+  double c = detail::next_multiple(from, dt);
+  for (int step = 0; step < 1024 && std::isfinite(c) && c <= longest; ++step) {
+    double next = c;
+    for (int i : synced) {
+      const DurationSet& s = sets[static_cast<std::size_t>(i)];
+      if (!detail::accepts(s, s.t_min, c, dt)) next = std::fmax(next, s.next_feasible(c));
+    }
+    if (next == c) break;
+    c = std::fmax(c + dt, detail::next_multiple(next, dt));
+  }
+  return c;
+}
+
 /// The motion lasts longer than the supported range's 1e4 s (docs/reliability.md),
 /// by the independent references: the straight line's next feasible duration (a
 /// phase-synchronised line), or an axis's own optimum, the common duration the scan
@@ -328,17 +348,9 @@ bool lasts_beyond_range(const Input<N>& in) {
     // of 1e6 s (fuzz_sync 7bd3369d), and a line whose set is its optimum of 0.0275 s
     // and then blocked to 845664.46 s, on a 1-s grid, lasts 845665 s (7b25b3e2):
     // both beyond the range, where calculate() may refuse with ErrorOutOfRange on
-    // the duration. A multiple the set refuses jumps to its next feasible duration,
-    // as the per-axis scan below does.
+    // the duration. The same scan as for the axes below (first_common_multiple).
     if (in.duration_discretization == DurationDiscretization::Discrete) {
-      const double dt = in.control_period;
-      auto multiple = [dt](double x) {
-        return std::isfinite(x) ? std::ceil((x - testing::grid_band(x, dt)) / dt) * dt : x;
-      };
-      T = multiple(T);
-      for (int step = 0; step < 64 && T <= longest && !detail::accepts(set, set.t_min, T, dt); ++step) {
-        T = multiple(set.next_feasible(T));
-      }
+      T = first_common_multiple(T, in.control_period, longest, std::vector<DurationSet>{set}, std::vector<int>{0});
     }
     return T > longest;
   }
@@ -372,19 +384,7 @@ bool lasts_beyond_range(const Input<N>& in) {
   // (fuzz_sync daec1ae3). A multiple some set refuses jumps to that set's next
   // feasible duration, as the checker's own scan does (sync_check.hpp).
   if (in.duration_discretization == DurationDiscretization::Discrete) {
-    const double dt = in.control_period;
-    double c = detail::next_multiple(common, dt);
-    for (int step = 0; step < 1024 && std::isfinite(c) && c <= longest; ++step) {
-      double next = c;
-      for (int i : synced) {
-        const DurationSet& s = sets[static_cast<std::size_t>(i)];
-        // (With the discrete band, as the checker's scan: sync_check.hpp.)
-        if (!detail::accepts(s, s.t_min, c, dt)) next = std::fmax(next, s.next_feasible(c));
-      }
-      if (next == c) break;
-      c = std::fmax(c + dt, detail::next_multiple(next, dt));
-    }
-    common = c;
+    common = first_common_multiple(common, in.control_period, longest, sets, synced);
   }
   return common > longest;
 }

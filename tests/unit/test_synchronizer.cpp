@@ -22,6 +22,24 @@ Input<3> paper_axes() {
   return in;
 }
 
+// For data make_line refuses as a line: calculate() answers Finished or (beyond the
+// range) ErrorOutOfRange, and a Finished answer is not phase-synchronised and ends
+// axes [first, last) on their targets within their position tolerances.
+template <int N>
+void expect_time_synchronised_on_targets(const Input<N>& in, int first, int last) {
+  Trajectory<N> t;
+  const Result r = calculate(in, t);
+  ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
+  if (r != Result::Finished) return;
+  EXPECT_NE(t.synchronization(), Synchronization::Phase);
+  for (int i = first; i < last; ++i) {
+    const double p0 = in.current_position[i], pf = in.target_position[i];
+    EXPECT_NEAR(t.profile(i).end_state().position, pf,
+                tolerance::scaled(tolerance::kPosition, std::fmax(std::fabs(p0), std::fabs(pf))))
+        << "axis " << i;
+  }
+}
+
 TEST(SynchronizerTest, PaperPointToPointMovesLast1833Milliseconds) {
   Input<3> in = paper_axes();
   in.target_position << 0.15, 0.15, 0.15;
@@ -761,14 +779,7 @@ TEST(SynchronizerTest, ALineIsNotTakenAlongADisplacementOffItByMoreThanItsAxesRo
     detail::LineProblem<4> l4;
     EXPECT_TRUE(detail::make_line<4>(line, l4));
   }
-  Trajectory<6> t;
-  const Result r = calculate(in, t);
-  ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
-  if (r != Result::Finished) return;
-  EXPECT_NE(t.synchronization(), Synchronization::Phase);
-  for (int i = 1; i < 6; ++i) {
-    EXPECT_NEAR(t.profile(i).end_state().position, in.target_position[i], tolerance::kPosition) << "axis " << i;
-  }
+  expect_time_synchronised_on_targets(in, 1, 6);  // (axes 1-5 within |p| <= 1: tolerance kPosition)
 }
 
 // Fuzzing (fuzz_sync crash-3bdd5a5b…, crash-7f63c25e…): the per-axis off-line test
@@ -819,17 +830,8 @@ TEST(SynchronizerTest, ALineWeighsEachAxisPositionsByItsShareOfTheDirection) {
   detail::LineProblem<3> lb;
   EXPECT_FALSE(detail::make_line<6>(a, la));
   EXPECT_FALSE(detail::make_line<3>(b, lb));
-  auto ends_on_target = [](const auto& in, auto& t) {
-    const Result r = calculate(in, t);
-    ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
-    if (r != Result::Finished) return;
-    EXPECT_NE(t.synchronization(), Synchronization::Phase);
-    EXPECT_NEAR(t.profile(1).end_state().position, in.target_position[1], tolerance::kPosition);
-  };
-  Trajectory<6> ta;
-  Trajectory<3> tb;
-  ends_on_target(a, ta);
-  ends_on_target(b, tb);
+  expect_time_synchronised_on_targets(a, 1, 2);  // (axis 1 within |p| <= 1: tolerance kPosition)
+  expect_time_synchronised_on_targets(b, 1, 2);
 }
 
 // Fuzzing (fuzz_sync crash-6a91ad29…, beyond the supported range): v_max = 5e11 makes
@@ -1040,21 +1042,8 @@ TEST(SynchronizerTest, ALineIsNotTakenWhereItsOffLinePartExceedsHalfAnAxissEndTo
   detail::LineProblem<7> lb;
   EXPECT_FALSE(detail::make_line<2>(a, la));
   EXPECT_FALSE(detail::make_line<7>(b, lb));
-  auto ends_on_targets = [](const auto& in, auto& t) {
-    const Result r = calculate(in, t);
-    ASSERT_TRUE(r == Result::Finished || r == Result::ErrorOutOfRange) << to_string(r);
-    if (r != Result::Finished) return;
-    for (int i = 0; i < in.axes(); ++i) {
-      const double p0 = in.current_position[i], pf = in.target_position[i];
-      EXPECT_NEAR(t.profile(i).end_state().position, pf,
-                  tolerance::scaled(tolerance::kPosition, std::fmax(std::fabs(p0), std::fabs(pf))))
-          << "axis " << i;
-    }
-  };
-  Trajectory<2> ta;
-  Trajectory<7> tb;
-  ends_on_targets(a, ta);
-  ends_on_targets(b, tb);
+  expect_time_synchronised_on_targets(a, 0, 2);
+  expect_time_synchronised_on_targets(b, 0, 7);
 }
 
 // Fuzzing (fuzz_sync crash-94f51ba9…; 1fc5243f, 4109aa58, 53303d3c, 589dc604 alike):
