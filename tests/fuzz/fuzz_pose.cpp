@@ -621,6 +621,7 @@ void check_trajectory(const PoseInput& in, const PoseTrajectory& t, const std::s
     // 3e-9); 92c491c9… ends 1.7e-6 off (dr = 1.7e-4) with |r̈| = 535, α off by 8.9e-5.
     // The measured δr is used (its bound dr is checked here, and through the end pose
     // above), so the term stays as small as the plan's own end error.
+    constexpr double kChartCurvature = 1.26;
     double ta_chart = ta;
     if (position) {
       const Quat q0u = in.current_pose.orientation.normalized(), qfu = in.target_pose.orientation.normalized();
@@ -630,8 +631,20 @@ void check_trajectory(const PoseInput& in, const PoseTrajectory& t, const std::s
       if (!(dr_end <= dr)) {
         finding("the chart ends " + number(dr_end) + " off its rotation vector (tolerance " + number(dr) + ")", what);
       }
-      constexpr double kChartCurvature = 1.26;
       ta_chart += (c_h * cedd.tail<3>().norm() + kChartCurvature * ced.tail<3>().squaredNorm()) * dr_end;
+    } else {
+      // Velocity control pins the rotation coordinates to r_pin, where the velocity
+      // plan ended, with ṙ_f and r̈_f computed at r_pin (pin_velocity_target); the
+      // pinned plan ends within the solver's position tolerance of r_pin, not on it,
+      // and α moves with that δr through the same two terms. r_pin is not known here,
+      // so δr takes the solver's allowance per chart coordinate (scaled(kPosition,
+      // max(|0|, |r_pin,i|)) + kTravelRelative × its path, |r_pin,i| <= |r_e,i| + that
+      // allowance, hence the factor 1 + 2e-8), summed over the three (an orthonormal
+      // basis). 37e366f1… ends one chart coordinate 5.1e-9 off r_pin (allowed 1e-8)
+      // with |r̈| = 20: α moved 4.1e-8 = ½ |δr × r̈| (J(r) = I − ½[r]× + O(r²)).
+      double dr_pin = 4 * tolerance::kTravelRelative * rot_path;
+      for (int i = 3; i < 6; ++i) dr_pin += tolerance::scaled(tolerance::kPosition, std::fabs(ce[i])) * (1 + 2e-8);
+      ta_chart += (c_h * cedd.tail<3>().norm() + kChartCurvature * ced.tail<3>().squaredNorm()) * dr_pin;
     }
     if ((e.twist_rate.angular - in.target_twist_rate.angular).norm() > ta_chart) {
       finding("end angular twist rate " + vec(e.twist_rate.angular) + ", target " + vec(in.target_twist_rate.angular) +
