@@ -471,12 +471,30 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   // 29419.1857 s and at 29418 s alike (fuzz_sync f08c4057: T* = 29419.1857 s, the
   // edge of another axis's set, the scan 29419.2412 s). Inside the range the sets
   // and step 2 agree (fuzz_step2), and this stays a finding.
+  //
+  // Inside the range too, a set leaves out the isolated feasible durations other than
+  // t_min (fill_duration_set: two blocked gaps meeting at one extremal duration), and
+  // calculate() asks step 2 at T without the set when an axis has none yet: axes that
+  // share one exact extremal meet there. Six forward-only axes from v = 1.9e-13 to
+  // 1.9e-4 at a = -0.0683 at their start position (fuzz_sync 3ba18b48): axis 3's
+  // optimum, T0 = 9.0820167581864443e-6 s, is the other axes' exact extremal too (the
+  // same jerk, no limit reached), which their sets drop from a blocked interval
+  // (1.2247e-6, 9.0925e-6) s — the tolerances hold their start within 1.2e-6 s — and
+  // step 2 answers T0 exactly and refuses T0 ± 1e-16 s. Such a T* is accepted when step
+  // 2 finishes at it and refuses 1e-8 of it either side (beyond the sets' 1e-9 band,
+  // where fuzz_step2 holds set and step 2 to agree): an isolated point, not a set
+  // that blocks a stretch step 2 answers. (No set-common duration lies below the scan's,
+  // so none below T* either; an isolated point earlier still is not judged.)
+  auto isolated_point = [&](int i, double at) {
+    return step2_finishes(i, at) && !step2_finishes(i, at * (1 - 1e-8)) && !step2_finishes(i, at * (1 + 1e-8));
+  };
   bool earlier_within_tolerances = false;
   if (T < ref) {
     earlier_within_tolerances = true;
     for (int i : synced) {
       if (detail::accepts(sets[static_cast<std::size_t>(i)], sets[static_cast<std::size_t>(i)].t_min, T)) continue;
-      earlier_within_tolerances = earlier_within_tolerances && beyond_at(i, T) && step2_finishes(i, T);
+      earlier_within_tolerances =
+          earlier_within_tolerances && ((beyond_at(i, T) && step2_finishes(i, T)) || isolated_point(i, T));
     }
   }
   if (!close(T, ref) && !stepped && !earlier_within_tolerances) {

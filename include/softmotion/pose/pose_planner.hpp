@@ -354,7 +354,10 @@ inline void certify(const PoseLimits& l, const Trajectory<6>& t, PosePlanInfo& i
 /// So pin the end: keep the rotation vector r_end where the velocity-controlled plan
 /// ends, and plan the rotation coordinates again under position control to r_end with
 /// ṙ_f = J(r_end)⁻¹ R_refᵀ ω_f (and r̈_f to match α_f): the twist is then reached
-/// exactly. The translation stays under velocity control. The per-axis limits are
+/// up to the pinned plan's own end errors, its rates' and that of its position (within
+/// the solver's tolerance of r_end), which moves α by about ½ |δr × r̈| (fuzz_pose
+/// 37e366f1…: δr = 5.1e-9, |r̈| = 20, α 4.1e-8 off). The translation stays under
+/// velocity control. The per-axis limits are
 /// raised only where the new target needs more (certify decides). When the pinned
 /// problem has no solution the velocity-controlled plan is kept.
 inline void pin_velocity_target(const PoseInput& in, const PosePlanInfo& info, Input<6>& six,

@@ -24,6 +24,10 @@ struct Interval {
 /// A forward-only axis (`min_velocity = 0`) whose target lies nearer than its
 /// stop-and-go motion cannot wait: its last blocked interval is `(T, +inf)`.
 ///
+/// An isolated feasible duration other than `t_min` (two blocked gaps meeting at one
+/// extremal's duration) is left out: `contains()` is conservative there, and step 2
+/// still answers at exactly that duration (docs/math/duration_sets.md).
+///
 /// Invariant: `t_min >= 0`; `t_min <= blocked[0].lo < blocked[0].hi <= blocked[1].lo < blocked[1].hi`
 /// (`hi` may be +infinity).
 struct DurationSet {
