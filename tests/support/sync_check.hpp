@@ -488,13 +488,39 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   auto isolated_point = [&](int i, double at) {
     return step2_finishes(i, at) && !step2_finishes(i, at * (1 - 1e-8)) && !step2_finishes(i, at * (1 + 1e-8));
   };
+  //
+  // And a set is exact for the target itself, step 2 within the end tolerances: where
+  // an edge's extremal barely moves with T, the tolerance moves the edge far. Axis 2
+  // of fuzz_sync 96fe7275 brakes from v = 410.9 at a_min = -492 and ends at
+  // a_f = -75.1 through a_max = 1.53e-3: its lower extremal P_min(T) stays within
+  // 4e-9 of D from T = 0.86272 s to 0.8629 s (tol_p = 1.7e-6), so its set, blocked up
+  // to the exact crossing 0.86279264 s, refuses what step 2 answers from about
+  // 0.8627178 s on; T* = 0.86272665 s (axis 3's edge) lies 7.6e-5 of T before it. Such a T* is accepted when step 2 finishes
+  // at it and the exact set of the target moved by (1 - 1e-6)·tol_p either way (the
+  // library's step 1, checked by fuzz_step1) contains it, as fuzz_step2 accepts an
+  // answer before t_min (tolerance_admits_earlier, fuzz_check.hpp).
+  auto set_of_a_tolerated_target_contains = [&](int i, double at) {
+    if (in.interface_of(i) != ControlInterface::Position) return false;
+    const AxisProblem ap = solved_problem(in, i, norm_per_axis);
+    const double pscale = std::fmax(std::fabs(ap.current.position), std::fabs(ap.target.position));
+    const double shift = (1 - 1e-6) * tolerance::scaled(tolerance::kPosition, pscale);
+    for (const double sgn : {-1.0, 1.0}) {
+      AxisProblem q = ap;
+      q.target.position += sgn * shift;
+      Profile opt;
+      DurationSet ds;
+      if (validate(q).ok() && solve_min_time(q, opt, &ds) == Result::Finished && ds.contains(at)) return true;
+    }
+    return false;
+  };
   bool earlier_within_tolerances = false;
   if (T < ref) {
     earlier_within_tolerances = true;
     for (int i : synced) {
       if (detail::accepts(sets[static_cast<std::size_t>(i)], sets[static_cast<std::size_t>(i)].t_min, T)) continue;
       earlier_within_tolerances =
-          earlier_within_tolerances && ((beyond_at(i, T) && step2_finishes(i, T)) || isolated_point(i, T));
+          earlier_within_tolerances && ((beyond_at(i, T) && step2_finishes(i, T)) || isolated_point(i, T) ||
+                                        (step2_finishes(i, T) && set_of_a_tolerated_target_contains(i, T)));
     }
   }
   if (!close(T, ref) && !stepped && !earlier_within_tolerances) {
