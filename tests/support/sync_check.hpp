@@ -311,8 +311,14 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
       // `close` above. A start moving at -7e8 at its target (beyond the range) has
       // the optimum 0 and a set blocked from 1.4e-17 s (its drift's end within the
       // tolerance) to 4.3e15 s; a minimum duration of 1e-15 s is the optimum, not
-      // 4.3e15 s (fuzz_sync 2bc1cccc).
-      const bool stretched = in.minimum_duration > own && !close(own, in.minimum_duration);
+      // 4.3e15 s (fuzz_sync 2bc1cccc). With a discrete duration the band is the
+      // discrete one, min(1e-9 max(1, T), 1e-7 dt), even here where no grid applies
+      // (calculate() takes lasting_band with the period): with dt = 1 ms, an axis at
+      // rest at its target, optimum 0, is stretched to a minimum duration of 1e-9 s,
+      // beyond that band's 1e-10 s (fuzz_sync 1afeffde).
+      const double period = discrete ? in.control_period : 0.0;
+      const bool stretched = in.minimum_duration > own &&
+                             !(in.minimum_duration - own <= detail::lasting_band(in.minimum_duration, period));
       const double expected = stretched ? sets[static_cast<std::size_t>(i)].next_feasible(in.minimum_duration) : own;
       const double d = t.profile(i).duration();
       // Beyond the supported range the set and step 2 may disagree near an edge
@@ -484,9 +490,21 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   // 2 finishes at it and refuses 1e-8 of it either side (beyond the sets' 1e-9 band,
   // where fuzz_step2 holds set and step 2 to agree): an isolated point, not a set
   // that blocks a stretch step 2 answers. (No set-common duration lies below the scan's,
-  // so none below T* either; an isolated point earlier still is not judged.)
-  auto isolated_point = [&](int i, double at) {
-    return step2_finishes(i, at) && !step2_finishes(i, at * (1 - 1e-8)) && !step2_finishes(i, at * (1 + 1e-8));
+  // so none below T* either; an isolated point earlier still is not judged.) Step 2
+  // answers such a point to the ulp, and the profiles' phase sums differ from the
+  // duration calculate() asked by a few ulps: in fuzz_sync 7171dd01 it asked axis 0
+  // for axis 2's optimum 8.9649993753325999e-6 s, axis 0's phases sum to
+  // ...5982e-6 s and T*, the longest sum, is ...6016e-6 s; step 2 refuses both. So
+  // step 2 is asked at each synchronised profile's duration that lasts T*.
+  auto isolated_point = [&](int i) {
+    for (int k : synced) {
+      const double at = t.profile(k).duration();
+      if (close(at, T) && step2_finishes(i, at) && !step2_finishes(i, at * (1 - 1e-8)) &&
+          !step2_finishes(i, at * (1 + 1e-8))) {
+        return true;
+      }
+    }
+    return false;
   };
   //
   // And a set is exact for the target itself, step 2 within the end tolerances: where
@@ -519,7 +537,7 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
     for (int i : synced) {
       if (detail::accepts(sets[static_cast<std::size_t>(i)], sets[static_cast<std::size_t>(i)].t_min, T)) continue;
       earlier_within_tolerances =
-          earlier_within_tolerances && ((beyond_at(i, T) && step2_finishes(i, T)) || isolated_point(i, T) ||
+          earlier_within_tolerances && ((beyond_at(i, T) && step2_finishes(i, T)) || isolated_point(i) ||
                                         (step2_finishes(i, T) && set_of_a_tolerated_target_contains(i, T)));
     }
   }
