@@ -24,6 +24,7 @@
 #include "softmotion/solver/solver.hpp"
 #include "support/random_problems.hpp"
 #include "support/reference.hpp"
+#include "support/tolerated_target.hpp"
 
 namespace softmotion::fuzz {
 
@@ -358,20 +359,17 @@ inline bool optimum_within_position_tolerance(const Profile& opt, const AxisProb
 /// 0.0124 s, and the set of its end state (p = 1.2427e-8, v = 1e-6) begins at
 /// 0.01206 s. Called only where the check would otherwise report.
 inline bool tolerance_admits_earlier(const AxisProblem& p, const Profile& prof, double T) {
-  const double pscale = std::fmax(std::fabs(p.current.position), std::fabs(p.target.position));
-  const double shift = (1 - 1e-6) * tolerance::scaled(tolerance::kPosition, pscale);
-  AxisProblem targets[3] = {p, p, p};
-  targets[0].target = prof.end_state();
-  targets[1].target.position -= shift;
-  targets[2].target.position += shift;
-  for (const AxisProblem& q : targets) {
-    if (!validate(q).ok()) continue;
+  auto contains = [T](const DurationSet& ds) {
+    return ds.contains(T) || distance_to_edge(ds, T) <= 1e-6 * (T > 1 ? T : 1);
+  };
+  AxisProblem reached = p;
+  reached.target = prof.end_state();
+  if (validate(reached).ok()) {
     Profile opt;
     DurationSet ds;
-    if (solve_min_time(q, opt, &ds) != Result::Finished) continue;
-    if (ds.contains(T) || distance_to_edge(ds, T) <= 1e-6 * (T > 1 ? T : 1)) return true;
+    if (solve_min_time(reached, opt, &ds) == Result::Finished && contains(ds)) return true;
   }
-  return false;
+  return testing::some_tolerated_target_set(p, contains);
 }
 
 /// Within this distance of an edge, contains(T) and step 2 may disagree by rounding

@@ -4,7 +4,9 @@
 // A case passes when every axis profile is valid (limits between samples, end state),
 // the synchronised axes all last T*, and T* equals an independent scan of the
 // duration sets (or, with a discrete duration, no smaller multiple of the period is
-// common); without synchronisation every axis keeps its own optimum.
+// common) or lies before it only where step 2 answers what the sets conservatively
+// leave out (an isolated point, a target within the tolerances; below); without
+// synchronisation every axis keeps its own optimum.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -19,6 +21,7 @@
 #include "softmotion/sync/synchronizer.hpp"
 #include "support/random_inputs.hpp"
 #include "support/reference.hpp"
+#include "support/tolerated_target.hpp"
 
 namespace softmotion::testing {
 
@@ -518,27 +521,19 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   // library's step 1, checked by fuzz_step1) contains it, as fuzz_step2 accepts an
   // answer before t_min (tolerance_admits_earlier, fuzz_check.hpp).
   auto set_of_a_tolerated_target_contains = [&](int i, double at) {
-    if (in.interface_of(i) != ControlInterface::Position) return false;
-    const AxisProblem ap = solved_problem(in, i, norm_per_axis);
-    const double pscale = std::fmax(std::fabs(ap.current.position), std::fabs(ap.target.position));
-    const double shift = (1 - 1e-6) * tolerance::scaled(tolerance::kPosition, pscale);
-    for (const double sgn : {-1.0, 1.0}) {
-      AxisProblem q = ap;
-      q.target.position += sgn * shift;
-      Profile opt;
-      DurationSet ds;
-      if (validate(q).ok() && solve_min_time(q, opt, &ds) == Result::Finished && ds.contains(at)) return true;
-    }
-    return false;
+    return in.interface_of(i) == ControlInterface::Position &&
+           some_tolerated_target_set(solved_problem(in, i, norm_per_axis),
+                                     [at](const DurationSet& ds) { return ds.contains(at); });
   };
   bool earlier_within_tolerances = false;
   if (T < ref) {
     earlier_within_tolerances = true;
     for (int i : synced) {
       if (detail::accepts(sets[static_cast<std::size_t>(i)], sets[static_cast<std::size_t>(i)].t_min, T)) continue;
+      const bool finishes = step2_finishes(i, T);
       earlier_within_tolerances =
-          earlier_within_tolerances && ((beyond_at(i, T) && step2_finishes(i, T)) || isolated_point(i) ||
-                                        (step2_finishes(i, T) && set_of_a_tolerated_target_contains(i, T)));
+          earlier_within_tolerances &&
+          ((finishes && (beyond_at(i, T) || set_of_a_tolerated_target_contains(i, T))) || isolated_point(i));
     }
   }
   if (!close(T, ref) && !stepped && !earlier_within_tolerances) {
