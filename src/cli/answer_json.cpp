@@ -193,6 +193,10 @@ void write_answer(std::ostream& out, const Json& id, const CliAnswer& answer, co
     }
   } else {
     j["independent_min_durations"] = answer.independent_min_durations;
+    // Written only when some axis ends in a state it cannot hold (the default accepts such targets).
+    bool all_holdable = true;
+    for (bool h : answer.end_state_holdable) all_holdable = all_holdable && h;
+    if (!all_holdable) j["end_state_holdable"] = answer.end_state_holdable;
   }
   if (!answer.is_path && answer.profiles.size() > 1) {
     static const char* const kNames[] = {"time", "time_if_necessary", "phase", "none"};

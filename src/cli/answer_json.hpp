@@ -21,6 +21,7 @@ struct CliAnswer {
   double duration = 0.0;                          ///< [s] of the whole motion
   std::vector<double> independent_min_durations;  ///< [s] time-optimal duration of each axis on its own
   std::vector<Profile> profiles;                  ///< one per axis
+  std::vector<bool> end_state_holdable;           ///< per axis: Trajectory::end_state_holdable
   Synchronization synchronization = Synchronization::Time;  ///< the one applied (phase may fall back to time)
   bool norm_limits_per_axis = false;              ///< norm limits enforced per axis (the motion was not a line)
   bool is_path = false;                           ///< a motion through via points (then `path` holds it)
@@ -36,6 +37,7 @@ struct CliAnswer {
     duration = 0.0;
     independent_min_durations.clear();
     profiles.clear();
+    end_state_holdable.clear();
     is_path = false;
   }
 };

@@ -73,6 +73,7 @@ void fill_input(const CliProblem& p, Input<N>& in) {
   in.minimum_duration = p.minimum_duration;
   in.duration_discretization = p.duration_discretization;
   in.control_period = p.control_period;
+  in.require_holdable_target = p.require_holdable_target;
   if (p.has_norm_limits) {
     in.norm_limits = p.norm_limits;
   } else {
@@ -146,9 +147,11 @@ void calculate(const CliProblem& p, CliAnswer& answer) {
   const Trajectory<Dynamic>& t = answer.trajectory;
   answer.profiles.resize(n);
   answer.independent_min_durations.resize(n);
+  answer.end_state_holdable.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     answer.profiles[i] = t.profile(static_cast<int>(i));
     answer.independent_min_durations[i] = t.independent_min_durations()[static_cast<int>(i)];
+    answer.end_state_holdable[i] = t.end_state_holdable(static_cast<int>(i));
   }
   answer.duration = t.duration();
   answer.synchronization = t.synchronization();

@@ -52,6 +52,10 @@ solve
                         feasible duration at or after it)
     duration_discretization  "continuous" (default) | "discrete": the duration is
                         the smallest feasible multiple of control_period (seconds)
+    require_holdable_target  true: refuse a target whose acceleration cannot
+                        return to zero within the velocity limits after arriving
+                        (default false: planned, and the answer says
+                        "end_state_holdable":[…] with false for such an axis)
     id                  any JSON value, echoed back
   Unknown keys are ignored.
 
@@ -77,7 +81,8 @@ solve
   its six coordinate profiles.
 
   Answer: {"id":…,"result":"ok","duration":T,"independent_min_durations":[…]}
-      (several axes: also "synchronization": the mode applied)
+      (several axes: also "synchronization": the mode applied; an axis ending in
+      a state it cannot hold: also "end_state_holdable":[…])
       or  {"id":…,"result":"error_…","message":"… names the field, e.g. max_jerk[0] …"}
   Numbers print with the shortest text that parses back to the same double.
 

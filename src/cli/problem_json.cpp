@@ -294,6 +294,14 @@ bool read_options(const Json& object, CliProblem& p, CliError& error) {
   p.synchronization = syncs[sync];
   p.duration_discretization =
       discretization == 0 ? DurationDiscretization::Continuous : DurationDiscretization::Discrete;
+  if (const auto h = object.find("require_holdable_target"); h != object.end()) {
+    if (!h->is_boolean()) {
+      error = CliError{kErrorInvalidType, "require_holdable_target must be true or false, got " +
+                                              std::string(h->type_name()) + " " + h->dump()};
+      return false;
+    }
+    p.require_holdable_target = h->get<bool>();
+  }
   return true;
 }
 

@@ -45,6 +45,7 @@ struct CliProblem {
   double minimum_duration = 0.0;  ///< [s]; 0 when absent (no lower bound)
   DurationDiscretization duration_discretization = DurationDiscretization::Continuous;
   double control_period = 0.0;  ///< [s]; needed when the discretization is "discrete"
+  bool require_holdable_target = false;  ///< "require_holdable_target": refuse targets that cannot be held
   bool has_norm_limits = false;  ///< "norm_limits": true or an object
   NormLimits norm_limits;        ///< explicit values, or (true) the smallest per-axis limit of each kind
   /// Via points between current_position and target_position: a path (paper §III-B.2).

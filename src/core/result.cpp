@@ -183,15 +183,43 @@ std::string describe(const Validation& v) {
       return f + " = " + x + " is " + (above ? "above " : "below ") + field_ref(limit, v.axis) + " = " +
              number(v.bound);
     }
-    case Result::ErrorTargetUnreachable:
-      return f + " = " + x + " cannot be arrived at with " + field_ref(Field::TargetVelocity, v.axis) +
-             ": the velocity just before would cross " +
-             field_ref(v.value < 0 ? Field::MaxVelocity : Field::MinVelocity, v.axis) + " = " + number(v.bound);
+    case Result::ErrorTargetUnreachable: {
+      if (v.field == Field::TargetPosition) {
+        // From the solver: the target's velocity and acceleration can be arrived at
+        // from this start, but only by motions that keep the sign of the acceleration,
+        // and none of them ends at this position (docs/math/reachability.md §4).
+        return f + " = " + x + " cannot be reached with " + field_ref(Field::TargetVelocity, v.axis) + " and " +
+               field_ref(Field::TargetAcceleration, v.axis) +
+               " from this start: just before such a target the velocity lies beyond a velocity limit unless the "
+               "acceleration keeps its sign all the way, and no motion that keeps it covers this displacement";
+      }
+      // value: the target acceleration (< 0: arrived at decelerating, from above
+      // max_velocity = bound; > 0: the mirror below min_velocity); needed/available:
+      // the arrival level the start must have and the one it has.
+      const bool from_above = v.value < 0;
+      const Field limit = from_above ? Field::MaxVelocity : Field::MinVelocity;
+      const std::string head = f + " = " + x + " cannot be arrived at with " + field_ref(Field::TargetVelocity, v.axis) +
+                               " from this start without crossing " + field_ref(limit, v.axis) + " = " +
+                               number(v.bound) + ": ";
+      const char* sense = from_above ? "decelerating" : "accelerating";
+      const char* level = from_above ? "v + a²/(2 max_jerk)" : "v - a²/(2 max_jerk)";
+      const bool apex = from_above ? v.needed > v.bound : v.needed < v.bound;
+      if (apex) {
+        return head + "just before it the velocity is at least " + number(v.needed) + " (" + level +
+               " of the target), so only a start already " + sense + " with " + level + " " +
+               (from_above ? ">= " : "<= ") + number(v.needed) + " arrives there; this start has " +
+               number(v.available);
+      }
+      const char* other = from_above ? "v - a²/(2 max_jerk)" : "v + a²/(2 max_jerk)";
+      return head + "the motion must keep " + sense + " all the way, and from this start it cannot end there: its " +
+             other + " must be " + (from_above ? "at least " : "at most ") + number(v.needed) +
+             " (that of the target), this start has " + number(v.available);
+    }
     case Result::ErrorTargetUnholdable:
       return f + " = " + x + " cannot be held with " + field_ref(Field::TargetVelocity, v.axis) +
              ": after arriving, the velocity would cross " +
              field_ref(v.value > 0 ? Field::MaxVelocity : Field::MinVelocity, v.axis) + " = " + number(v.bound) +
-             " before the acceleration returns to zero";
+             " before the acceleration returns to zero (refused because require_holdable_target is set)";
     case Result::ErrorSizeMismatch: return f + " has " + x + " entries, expected " + number(v.bound);
     case Result::ErrorInvalidDuration: return f + " = " + x + " is not a valid duration";
     case Result::ErrorInvalidControlPeriod: return f + " = " + x + " must be a finite positive period of 1e-9 s to 1e6 s";

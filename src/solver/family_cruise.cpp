@@ -123,6 +123,10 @@ void position_candidates(const Problem1& q, const Tolerances& tol, CandidateList
 // P_max is attained only by the type 1 families (UDU and the cruise at v_max);
 // below d_c it is P_min and type 2 (docs/math/seven_segment.md §4 has the argument).
 Types optimal_type(const Problem1& q, const Tolerances& tol) noexcept {
+  // A motion that must keep the sign of its acceleration (rare,
+  // forced_acceleration_sign): both types, rather than rest the choice on a critical
+  // length whose motion is the velocity interface's with the velocity limits ignored.
+  if (forced_acceleration_sign(q, tol.v_limit) != 0) return Types::Both;
   Pulse p;
   velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, p);
   // Within rounding of d_c both types are searched. So they are too where a ramp

@@ -102,7 +102,9 @@ Result solve_lone_axis_moving(const AxisProblem& p, bool velocity, Profile& prof
                                                               L.min_acceleration, L.max_jerk)
                                   : limits_plainly_valid(L);
   if (!limits_ok || !states_plainly_valid(s, f)) return Result::Working;
-  if (!target_at_rest && !target_kinematics_ok(f.velocity, f.acceleration, L)) return Result::Working;
+  if (!target_at_rest && !target_kinematics_ok(f.velocity, f.acceleration, L, p.require_holdable_target)) {
+    return Result::Working;
+  }
   const bool inside = start_at_rest || in_admissible_set(s.velocity, s.acceleration, lim_of(L), Tolerances{});
   // (check_brake_range accepts every start inside the limits without computing.)
   if (!inside && !check_brake_range(s, L, 0).ok()) return Result::Working;

@@ -1,6 +1,7 @@
 // softmotion — problem set-up shared by the solver entry points.
 #include "prepared.hpp"
 #include "slow_cruise.hpp"
+#include "validate_internal.hpp"
 
 #include <cmath>
 #include <limits>
@@ -20,12 +21,7 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
   const AxisLimits& L = problem.limits;
   out.start = problem.current;
   out.lim = lim_of(L);
-  Problem1 q;
-  q.v_max = L.max_velocity;
-  q.v_min = L.min_velocity;
-  q.a_max = L.max_acceleration;
-  q.a_min = L.min_acceleration;
-  q.j = L.max_jerk;
+  Problem1 q = with_limits(L);
   // (Not std::fmax, a library call: the positions are validated finite.)
   const double ps0 = std::fabs(problem.current.position), ps1 = std::fabs(problem.target.position);
   const double pscale = ps0 > ps1 ? ps0 : ps1;
@@ -57,6 +53,22 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
     return Result::Finished;
   };
   if (out.brake.n == 0) return prepared();
+  // A start inside the limits but doomed to leave them, whose target a motion that
+  // keeps the sign of its acceleration reaches first: planned without the brake when
+  // that motion also reaches the target position (docs/math/reachability.md §3), so
+  // that it never leaves the limits.
+  if (doomed_start_arrives(problem.current, q.vf, q.af, L)) {
+    Prepared direct = out;
+    direct.brake = Brake{};
+    direct.brake.v0 = direct.brake.v = problem.current.velocity;
+    direct.brake.a0 = direct.brake.a = problem.current.acceleration;
+    after_brake(direct);
+    CandidateList found;
+    if (sorted_candidates(direct, found, Types::Both, true) > 0) {
+      out = direct;
+      return prepared();
+    }
+  }
   // Outside the limits: also try the brake that ends at the corner (the limit with
   // zero acceleration) and keep whichever gives the shorter whole motion.
   Prepared corner = out;
@@ -164,12 +176,7 @@ bool beyond_supported_range(const Prepared& pr, double duration) noexcept {
 }
 
 bool beyond_supported_range(const AxisProblem& p, double duration) noexcept {
-  Problem1 q{};
-  q.v_max = p.limits.max_velocity;
-  q.v_min = p.limits.min_velocity;
-  q.a_max = p.limits.max_acceleration;
-  q.a_min = p.limits.min_acceleration;
-  q.j = p.limits.max_jerk;
+  Problem1 q = with_limits(p.limits);
   q.vf = p.target.velocity;
   q.af = p.target.acceleration;
   q.D = p.target.position - p.current.position;

@@ -252,12 +252,7 @@ inline bool answer_at_rest(const AxisProblem& problem, Profile& profile, Result&
   const State& f = problem.target;
   if (!kAtRest && (s.velocity != 0 || s.acceleration != 0 || f.velocity != 0 || f.acceleration != 0)) return false;
   const AxisLimits& L = problem.limits;
-  detail::Problem1 q{};
-  q.v_max = L.max_velocity;
-  q.v_min = L.min_velocity;
-  q.a_max = L.max_acceleration;
-  q.a_min = L.min_acceleration;
-  q.j = L.max_jerk;
+  detail::Problem1 q = detail::with_limits(L);
   q.D = f.position - s.position;
   // As prepare(): within the position tolerance the motion is empty (general path).
   const double ps = std::fabs(s.position) > std::fabs(f.position) ? std::fabs(s.position) : std::fabs(f.position);
@@ -300,13 +295,8 @@ Result solve_rest_to_rest(double start_position, double target_position, const A
   p.limits = limits;
   const Validation v = validate(p);
   if (!v.ok()) return v.code;
-  detail::Problem1 q;
+  detail::Problem1 q = detail::with_limits(limits);
   q.D = target_position - start_position;
-  q.v_max = limits.max_velocity;
-  q.v_min = limits.min_velocity;
-  q.a_max = limits.max_acceleration;
-  q.a_min = limits.min_acceleration;
-  q.j = limits.max_jerk;
   detail::Candidate c;
   if (!detail::rest_to_rest_candidate(q, c, &times)) return Result::ErrorPositionUnreachable;
   profile.reset(p.current);

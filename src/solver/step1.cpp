@@ -28,6 +28,30 @@ bool position_reachable(const Prepared& pr) noexcept {
 // the tests count its firings through stats().
 bool safety_net_duration(const Prepared& pr, double& T_out) noexcept {
   const Problem1& q = pr.q;
+  if (const int sign = forced_acceleration_sign(q, pr.tol.v_limit); sign != 0) {
+    // Its durations are bounded (docs/math/reachability.md §4): 64 probes up to the
+    // bound, the first feasible one's gap bisected.
+    const double bound = monotone_duration_bound(q, sign);
+    double prev = 0;
+    if (feasible_after_brake(pr, 0)) {
+      T_out = 0;
+      return true;
+    }
+    for (int s = 1; s <= 64; ++s) {
+      const double t = bound * s / 64;
+      if (feasible_after_brake(pr, t)) {
+        double lo = prev, hi = t;
+        for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+          const double mid = 0.5 * (lo + hi);
+          (feasible_after_brake(pr, mid) ? hi : lo) = mid;
+        }
+        T_out = hi;
+        return true;
+      }
+      prev = t;
+    }
+    return false;
+  }
   const double scale = q.a_max / q.j + std::fmax(q.v_max, -q.v_min) / q.a_max +
                        std::fabs(q.D) / std::fmax(q.v_max, -q.v_min) + 1e-9;
   double prev = 0;
@@ -178,11 +202,16 @@ int duration_breakpoints(const Prepared& pr, const CandidateList& list, double* 
 
 // Beyond the last breakpoint the status no longer changes. It is feasible, except
 // on a forward-only axis whose target lies nearer than the stop-and-go motion
-// (that axis cannot wait, so its feasible set is bounded), or for a moving start
-// held within the tolerances without any exact motion (after the hold nothing is
-// feasible either).
+// (that axis cannot wait, so its feasible set is bounded), for a target arrived at
+// only by a motion that keeps the sign of its acceleration (its durations are
+// bounded, docs/math/reachability.md §4), or for a moving start held within the
+// tolerances without any exact motion (after the hold nothing is feasible either).
 bool tail_blocked(const Prepared& pr, const CandidateList& list, const double* at, int n) noexcept {
-  if (!(pr.q.v_min == 0 || (n == 2 && list.n == 1))) return false;
+  // (And a motion that must keep the sign of its acceleration,
+  // forced_acceleration_sign: it has a longest duration, an extremal's.)
+  if (!(pr.q.v_min == 0 || (n == 2 && list.n == 1) || forced_acceleration_sign(pr.q, pr.tol.v_limit) != 0)) {
+    return false;
+  }
   return !feasible_after_brake(pr, 2 * at[n - 1] + 1);
 }
 
@@ -331,10 +360,20 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
       }
       return Result::Finished;
     }
-    if (!detail::position_reachable(pr)) return Result::ErrorPositionUnreachable;
-    ++detail::stats().safety_net;
+    const bool bounded = detail::forced_acceleration_sign(q, pr.tol.v_limit) != 0;
+    if (!bounded && !detail::position_reachable(pr)) return Result::ErrorPositionUnreachable;
     double T;
-    if (!detail::safety_net_duration(pr, T)) return detail::step1_failure(pr, 0.0);
+    const bool net_found = detail::safety_net_duration(pr, T);
+    // (A bounded problem's refusal runs the net by design; only a duration it finds
+    // is a miss of the closed forms.)
+    if (net_found || !bounded) ++detail::stats().safety_net;
+    if (!net_found) {
+      // A motion that must keep the sign of its acceleration covers a bounded
+      // range of displacements (docs/math/reachability.md §4), and no duration at
+      // all means the target position lies outside it (validate() has checked that
+      // the target's velocity and acceleration can be arrived at from this start).
+      return bounded ? Result::ErrorTargetUnreachable : detail::step1_failure(pr, 0.0);
+    }
     Profile found;  // (aside: a failure leaves the caller's profile untouched)
     const Result r2 = detail::profile_for_duration(pr, T, found);
     // (ErrorOutOfRange passes through: the blend could not be computed accurately.)

@@ -28,6 +28,16 @@ Validation check_state(const State& s, Field position, int axis) noexcept {
   return check_value(s.acceleration, fa, axis);
 }
 
+namespace {
+// The tolerances the brake of `current` is computed with (those of prepare(): the
+// limits' excess widened for the start; the position tolerance is not used).
+Tolerances start_tolerances(const State& current, const AxisLimits& L) noexcept {
+  Tolerances tol = make_tolerances(with_limits(L), std::fabs(current.position));
+  widen_for_start(tol, current.velocity, current.acceleration, L.max_jerk);
+  return tol;
+}
+}  // namespace
+
 Validation check_brake_range(const State& current, const AxisLimits& L, int axis) noexcept {
   // A start state outside the limits is valid input: the profile brakes first
   // (ALGORITHM.md §5). But with a tiny jerk limit and a large excess acceleration
@@ -40,14 +50,7 @@ Validation check_brake_range(const State& current, const AxisLimits& L, int axis
   // Every tolerance is >= 0, so a state admissible without them is admissible with
   // them: the common case (a start within the limits) skips the tolerances.
   if (in_admissible_set(current.velocity, current.acceleration, l, Tolerances{})) return Validation{};
-  Problem1 q;
-  q.v_max = l.v_max;
-  q.v_min = l.v_min;
-  q.a_max = l.a_max;
-  q.a_min = l.a_min;
-  q.j = l.j;
-  Tolerances tol = make_tolerances(q, std::fabs(current.position));
-  widen_for_start(tol, current.velocity, current.acceleration, q.j);
+  const Tolerances tol = start_tolerances(current, L);
   if (in_admissible_set(current.velocity, current.acceleration, l, tol)) return Validation{};  // no brake
   // While the acceleration returns toward zero the velocity moves on by a0²/(2 j):
   // beyond kMaxMagnitude nothing after it is representable either.
@@ -63,6 +66,42 @@ Validation check_brake_range(const State& current, const AxisLimits& L, int axis
   return acceleration_outside
              ? Validation{Result::ErrorOutOfRange, Field::CurrentAcceleration, axis, current.acceleration, tolerance::kMaxMagnitude}
              : Validation{Result::ErrorOutOfRange, Field::CurrentVelocity, axis, current.velocity, tolerance::kMaxMagnitude};
+}
+
+bool doomed_start_arrives(const State& current, double vf, double af, const AxisLimits& L) noexcept {
+  // Inside the limits (their solver excess) but outside the admissible set: every
+  // continuation crosses a velocity limit, and one that keeps its acceleration's
+  // sign reaches the target within them first when the levels allow it.
+  const TargetExcess e = target_excess(L);
+  const double v0 = current.velocity, a0 = current.acceleration;
+  if (v0 > L.max_velocity + e.v || v0 < L.min_velocity - e.v || a0 > L.max_acceleration + e.a ||
+      a0 < L.min_acceleration - e.a) {
+    return false;
+  }
+  const ArrivalLevels s = arrival_levels(v0, a0, L.max_jerk);
+  const int sign = s.rising < L.min_velocity - e.v && a0 < 0 ? -1 : (s.falling > L.max_velocity + e.v && a0 > 0 ? 1 : 0);
+  if (sign == 0) return false;
+  const ArrivalLevels t = arrival_levels(vf, af, L.max_jerk);
+  const double eps =
+      tolerance::kArrivalRounding * (std::fabs(v0) + std::fabs(vf) + (s.falling - s.rising) + (t.falling - t.rising));
+  return monotone_arrival_failure(v0, a0, vf, af, L.max_jerk, sign, eps) == 0;
+}
+
+Validation check_arrival_from(const State& current, double vf, double af, const AxisLimits& L, int axis) noexcept {
+  if (approachable_from_rest(vf, af, L)) return Validation{};  // the common case, at once
+  // A start outside the admissible set brakes first, unless it reaches the target
+  // without (doomed_start_arrives): the arrival is decided from where the brake
+  // leaves it, as prepare() plans it.
+  const Lim l = lim_of(L);
+  double v0 = current.velocity, a0 = current.acceleration;
+  if (!in_admissible_set(v0, a0, l, Tolerances{}) && !doomed_start_arrives(current, vf, af, L)) {
+    Brake b;
+    if (compute_brake(v0, a0, l, start_tolerances(current, L), b)) {
+      v0 = b.v;
+      a0 = b.a;
+    }
+  }
+  return check_arrival(v0, a0, vf, af, L, axis);
 }
 
 }  // namespace detail
@@ -104,9 +143,12 @@ Validation validate(const AxisProblem& p, int axis) noexcept {
   }
   v = validate(p.limits, axis);
   if (!v.ok()) return v;
-  v = detail::check_target_kinematics(p.target.velocity, p.target.acceleration, p.limits, axis);
+  v = detail::check_target_kinematics(p.target.velocity, p.target.acceleration, p.limits, axis,
+                                      p.require_holdable_target);
   if (!v.ok()) return v;
-  return detail::check_brake_range(p.current, p.limits, axis);
+  v = detail::check_brake_range(p.current, p.limits, axis);
+  if (!v.ok()) return v;
+  return detail::check_arrival_from(p.current, p.target.velocity, p.target.acceleration, p.limits, axis);
 }
 
 }  // namespace softmotion

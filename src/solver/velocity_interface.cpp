@@ -21,19 +21,24 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
     if (v.ok()) v = validate(L, -1);
     if (v.ok()) v = check_target_kinematics(vf, af, L, -1);
     if (v.ok()) v = check_brake_range(current, L, -1);
+    if (v.ok()) v = check_arrival_from(current, vf, af, L, -1);
     if (!v.ok()) return v.code;
   }
   const Lim lim = lim_of(L);
   Problem1& q = out.q;
-  q.v_max = lim.v_max;
-  q.v_min = lim.v_min;
-  q.a_max = lim.a_max;
-  q.a_min = lim.a_min;
-  q.j = lim.j;
+  q = with_limits(L);
   out.tol = make_tolerances(q, std::fabs(current.position));
   widen_for_start(out.tol, current.velocity, current.acceleration, q.j);
   if (!compute_brake(current.velocity, current.acceleration, lim, out.tol, out.brake)) {
     return brake_failure(q, current, current.position, vf, out.brake);
+  }
+  // A start inside the limits but doomed to leave them, whose target a motion that
+  // keeps the sign of its acceleration reaches first: no brake, so that the motion
+  // stays within the limits (docs/math/reachability.md §3).
+  if (out.brake.n > 0 && doomed_start_arrives(current, vf, af, L)) {
+    out.brake = Brake{};
+    out.brake.v0 = out.brake.v = current.velocity;
+    out.brake.a0 = out.brake.a = current.acceleration;
   }
   q.D = 0;
   q.vf = vf;

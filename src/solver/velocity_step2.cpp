@@ -18,6 +18,7 @@
 //   4. a single ramp between holds at a0 and af (linear in the first hold);
 //   5. pulses to and from a cruise at a level v_c (natural levels, v_min, v_max).
 #include <cmath>
+#include <limits>
 
 #include "brake.hpp"
 #include "families.hpp"
@@ -243,20 +244,36 @@ bool velocity_for_duration(const Problem1& q, double T, const Tolerances& tol, C
 void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, DurationSet& ds) noexcept {
   ds = DurationSet{};
   ds.t_min = t_opt;
-  if (q.a0 == 0 || q.af == 0) return;  // a cruise lengthens any motion
+  // A target arrived at only by a motion that keeps the sign of its acceleration
+  // (docs/math/reachability.md §4) has a longest duration: the scan runs up to a
+  // bound on it, and every duration past the last feasible one is blocked.
+  const int sign = forced_acceleration_sign(q, tol.v_limit);
+  const bool bounded = sign != 0;
+  if (!bounded && (q.a0 == 0 || q.af == 0)) return;  // a cruise lengthens any motion
   // Beyond the shortest cruise-through-a-level motion every duration is feasible;
   // below it, scan for the blocked stretches and bisect their edges.
   double t_safe = 1e300;
-  const double levels[4] = {q.v0 + q.a0 * std::fabs(q.a0) / (2 * q.j), q.vf - q.af * std::fabs(q.af) / (2 * q.j),
-                            q.v_max, q.v_min};
-  for (double vc : levels) {
-    if (vc > q.v_max || vc < q.v_min) continue;
-    Pulse p1, p2;
-    velocity_pulse(q.a0, q.v0, 0.0, vc, q.a_max, q.a_min, q.j, p1);
-    velocity_pulse(0.0, vc, q.af, q.vf, q.a_max, q.a_min, q.j, p2);
-    t_safe = std::fmin(t_safe, p1.duration + p2.duration);
+  if (bounded) {
+    t_safe = monotone_duration_bound(q, sign);
+  } else {
+    const double levels[4] = {q.v0 + q.a0 * std::fabs(q.a0) / (2 * q.j), q.vf - q.af * std::fabs(q.af) / (2 * q.j),
+                              q.v_max, q.v_min};
+    for (double vc : levels) {
+      if (vc > q.v_max || vc < q.v_min) continue;
+      Pulse p1, p2;
+      velocity_pulse(q.a0, q.v0, 0.0, vc, q.a_max, q.a_min, q.j, p1);
+      velocity_pulse(0.0, vc, q.af, q.vf, q.a_max, q.a_min, q.j, p2);
+      t_safe = std::fmin(t_safe, p1.duration + p2.duration);
+    }
   }
-  if (!(t_safe > t_opt)) return;
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!(t_safe > t_opt)) {
+    if (bounded) {  // the optimum alone
+      ds.n_blocked = 1;
+      ds.blocked[0] = Interval{t_opt, inf};
+    }
+    return;
+  }
   constexpr int kSamples = 96;
   Candidate scratch;
   auto feasible = [&](double T) { return velocity_for_duration(q, T, tol, scratch); };
@@ -267,7 +284,8 @@ void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, 
   Interval blocked[kCapacity];
   for (int k = 1; k <= kSamples; ++k) {
     const double T = t_opt + (t_safe - t_opt) * k / kSamples;
-    const bool f = k == kSamples ? true : feasible(T);
+    // (At t_safe itself: feasible, or for a bounded target past its longest duration.)
+    const bool f = k == kSamples ? !bounded : feasible(T);
     if (f != prev) {
       double lo = prev_t, hi = T;  // the status changes in (lo, hi]
       for (int it = 0; it < 60 && hi - lo > 1e-14 * hi; ++it) {
@@ -288,6 +306,13 @@ void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, 
     }
     prev = f;
     prev_t = T;
+  }
+  if (!prev) {  // (bounded: blocked from the last edge on)
+    if (nb < kCapacity) {
+      blocked[nb++].hi = inf;
+    } else {
+      blocked[kCapacity - 1].hi = inf;
+    }
   }
   if (nb > DurationSet::kMaxBlocked) {
     ++stats().merged_blocked;

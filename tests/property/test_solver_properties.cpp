@@ -51,14 +51,20 @@ TEST(LanePredicates, EqualTheCaseByCaseChecks) {
     const double a_ramp = std::sqrt(2 * l.max_jerk * (l.max_velocity - l.min_velocity));
     const double v = near_a_bound(rng, {l.max_velocity, l.min_velocity, 0.0}, m);
     const double a = near_a_bound(rng, {l.max_acceleration, l.min_acceleration, a_ramp, -a_ramp, 0.0}, am);
-    const bool fast = detail::target_kinematics_ok(v, a, l);
-    const bool slow = detail::check_target_kinematics(v, a, l, 0).ok();
+    // The lane's one-pass test is the case-by-case checks of a target that needs no
+    // start-aware test: inside the limits (holdable when required) and approachable
+    // from rest.
+    const bool holdable_required = rng.chance(0.5);
+    const bool fast = detail::target_kinematics_ok(v, a, l, holdable_required);
+    const bool slow = detail::check_target_kinematics(v, a, l, 0, holdable_required).ok() &&
+                      detail::approachable_from_rest(v, a, l);
     refused += slow ? 0 : 1;
     if (fast != slow) {
       ++disagreements;
-      ADD_FAILURE() << std::setprecision(17) << "target_kinematics_ok " << fast << " but check_target_kinematics "
+      ADD_FAILURE() << std::setprecision(17) << "target_kinematics_ok " << fast << " but the case-by-case checks "
                     << slow << " for vf " << v << " af " << a << " limits " << l.max_velocity << " "
-                    << l.min_velocity << " " << l.max_acceleration << " " << l.min_acceleration << " " << l.max_jerk;
+                    << l.min_velocity << " " << l.max_acceleration << " " << l.min_acceleration << " " << l.max_jerk
+                    << (holdable_required ? " (holdable required)" : "");
     }
     const detail::Lim lim{l.max_velocity, l.min_velocity, l.max_acceleration, l.min_acceleration, l.max_jerk};
     const detail::Tolerances tol =

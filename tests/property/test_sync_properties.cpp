@@ -47,7 +47,7 @@ void phase_sweep(int axes, long cases, std::uint64_t seed, bool norm) {
   std::printf("[ %d axes, phase%s ] seed %llu, %ld cases\n", axes, norm ? " + norm limits" : "",
               static_cast<unsigned long long>(seed), cases);
   Trajectory<N> t = make_trajectory<N>(axes);
-  long lines = 0, failures = 0;
+  long lines = 0, fallbacks = 0, failures = 0;
   for (long c = 0; c < cases && failures < 5; ++c) {
     Vector<N> u;
     Input<N> in = random_line_input<N>(rng, axes, u);
@@ -61,24 +61,39 @@ void phase_sweep(int axes, long cases, std::uint64_t seed, bool norm) {
                                   a * rng.uniform(1.0, 1.5) + rng.uniform(0.05, 1.0), rng.uniform(0.3, 2.0)};
     }
     if (!validate(in).ok()) continue;
-    const Result r = calculate(in, t);
+    Validation details;
+    const Result r = calculate(in, t, &details);
     if (r == Result::ErrorPositionUnreachable) continue;
-    if (norm && (r == Result::ErrorTargetOutsideLimits || r == Result::ErrorTargetUnreachable ||
-                 r == Result::ErrorTargetUnholdable)) {
-      // Legitimate only if the line's own target breaks the norm limits.
-      detail::LineProblem<N> lp;
-      ASSERT_TRUE(detail::make_line<N>(in, lp));
-      EXPECT_FALSE(validate(lp.line).ok()) << dump(in);
-      continue;
-    }
     if (r != Result::Finished) {
-      ADD_FAILURE() << to_string(r) << dump(in);
-      ++failures;
+      // The straight line fell back to time synchronisation, which refused: with norm
+      // limits those apply per axis (norm / sqrt(n)), and the refused axis's problem
+      // under them must be invalid or unreachable from its start.
+      const bool per_axis_refusal = norm && details.axis >= 0 && [&] {
+        AxisProblem ap = detail::axis_problem(in, details.axis);
+        detail::apply_norm_per_axis(ap.limits, *in.norm_limits, axes);
+        Profile own;
+        return !validate(ap).ok() || solve_min_time(ap, own) != Result::Finished;
+      }();
+      if (!per_axis_refusal) {
+        ADD_FAILURE() << to_string(r) << ": " << describe(details) << dump(in);
+        ++failures;
+      }
       continue;
     }
     if (t.synchronization() != Synchronization::Phase) {
-      ADD_FAILURE() << "collinear data not phase-synchronised" << dump(in);
-      ++failures;
+      // No straight line within every axis's limits: time synchronisation instead,
+      // reported. The line's own problem must then be one the 1-D solver refuses,
+      // or one that starts outside its admissible set (a brake in its answer).
+      ++fallbacks;
+      detail::LineProblem<N> lp;
+      Profile line;
+      const bool line_refused = !detail::make_line<N>(in, lp) || !validate(lp.line).ok() ||
+                                solve_min_time(lp.line, line) != Result::Finished || line.brake_phase_count() > 0;
+      const ::testing::AssertionResult valid = all_axes_valid(in, t);
+      if (!line_refused || !valid) {
+        ADD_FAILURE() << (line_refused ? valid.message() : "collinear data not phase-synchronised") << dump(in);
+        ++failures;
+      }
       continue;
     }
     ++lines;
@@ -109,7 +124,8 @@ void phase_sweep(int axes, long cases, std::uint64_t seed, bool norm) {
       }
     }
   }
-  std::printf("[ %d axes ] %ld straight lines checked\n", axes, lines);
+  std::printf("[ %d axes ] %ld straight lines checked, %ld fell back to time synchronisation\n", axes, lines,
+              fallbacks);
   EXPECT_GT(lines, cases / 2);
 }
 

@@ -110,11 +110,22 @@ namespace {
 AxisProblem random_problem_once(Rng& rng, ProblemFamily family);
 }  // namespace
 
+bool target_approachable_and_holdable(const AxisProblem& p) {
+  const State& t = p.target;
+  const AxisLimits& l = p.limits;
+  const double r = t.acceleration * t.acceleration / (2 * l.max_jerk);
+  // (The solver's own excess over the limits, as validate() allows it.)
+  const double tv = 5e-13 * std::fmax(1.0, std::fmax(l.max_velocity, -l.min_velocity));
+  return t.velocity + r <= l.max_velocity + tv && t.velocity - r >= l.min_velocity - tv;
+}
+
 AxisProblem random_problem(Rng& rng, ProblemFamily family) {
-  // Some transforms (snapping, zeroing) can make the target invalid; draw again then.
+  // Some transforms (snapping, zeroing) can make the target invalid, or one that only
+  // some starts reach; these families keep to targets every start reaches (the
+  // Unholdable and Reachable families draw the others): draw again then.
   for (;;) {
     AxisProblem p = random_problem_once(rng, family);
-    if (validate(p).ok()) return p;
+    if (validate(p).ok() && target_approachable_and_holdable(p)) return p;
   }
 }
 

@@ -54,6 +54,9 @@ State random_admissible_state(Rng& rng, const AxisLimits& l);
 /// A valid target (v, a): reachable from inside the limits and holdable after it.
 State random_target_state(Rng& rng, const AxisLimits& l);
 AxisProblem random_problem(Rng& rng, ProblemFamily family);
+/// The target can be arrived at from rest and held after arriving (the classic
+/// targets: every start reaches them, docs/math/reachability.md §2).
+bool target_approachable_and_holdable(const AxisProblem& p);
 
 /// The problem as one CSV row of tests/regression/solver_cases.csv (%.17g).
 std::string csv_row(const AxisProblem& p);

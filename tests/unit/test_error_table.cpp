@@ -192,13 +192,34 @@ const Row kRows[] = {
        });
      },
      Result::ErrorTargetUnreachable, {"target_acceleration[0] = -0.5", "max_velocity[0]"}},
+    {"TargetUnreachableFromThisStart", [] {
+       return with([](Input<3>& in) {
+         in.current_velocity[2] = 1;  // decelerating already, but its apex level 1.125 < 1.4
+         in.current_acceleration[2] = -0.5;
+         in.target_velocity[2] = 0.9;  // arriving with a = -1 needs v = 1.4 just before
+         in.target_acceleration[2] = -1;
+       });
+     },
+     Result::ErrorTargetUnreachable,
+     {"target_acceleration[2] = -1", "max_velocity[2] = 1", "at least 1.3999999999999999", "this start has 1.125"}},
+    {"TargetPositionUnreachableWithItsState", [] {
+       return with([](Input<3>& in) {
+         in.current_velocity[0] = 1;  // (1, -1) reaches (0.9, -1) by holding a = -1 for 0.1 s: 0.095 ahead
+         in.current_acceleration[0] = -1;
+         in.target_velocity[0] = 0.9;
+         in.target_acceleration[0] = -1;
+         in.target_position[0] = 0.5;  // far beyond what such a motion covers
+       });
+     },
+     Result::ErrorTargetUnreachable, {"target_position[0] = 0.5", "keeps its sign"}},
     {"TargetUnholdable", [] {
        return with([](Input<3>& in) {
          in.target_velocity[1] = 0.9;  // after arriving with a = +0.5 the velocity rises to 1.025
          in.target_acceleration[1] = 0.5;
+         in.require_holdable_target = true;
        });
      },
-     Result::ErrorTargetUnholdable, {"target_acceleration[1] = 0.5", "max_velocity[1]"}},
+     Result::ErrorTargetUnholdable, {"target_acceleration[1] = 0.5", "max_velocity[1]", "require_holdable_target"}},
     // ---- sizes (Dynamic) ----
     {"MismatchedVectorSize", [] { return with_dynamic([](Input<Dynamic>& in) { in.target_position.resize(2); }); },
      Result::ErrorSizeMismatch, {"target_position has 2 entries, expected 3"}},

@@ -125,13 +125,18 @@ TEST(NumericRangeTest, TargetAccelerationsExactlyOnTheirBorderAreSolved) {
       solved(p);
       solved(AxisProblem{{0.3, -0.2, 0.4}, {-0.4, vf, af}, l});
     }
-    // A millionth beyond the border is refused with the matching code.
+    // A millionth beyond the border: unreachable from rest (the velocity before it
+    // would exceed v_max), and unholdable, which is planned unless holdable targets
+    // are required.
     const AxisProblem unreachable{{0, 0, 0}, {0.7, vf, -up_room * (1 + 1e-6)}, l};
-    const AxisProblem unholdable{{0, 0, 0}, {0.7, vf, up_room * (1 + 1e-6)}, l};
+    AxisProblem unholdable{{0, 0, 0}, {0.7, vf, up_room * (1 + 1e-6)}, l};
     if (up_room * (1 + 1e-6) <= -l.min_acceleration) {
       EXPECT_EQ(validate(unreachable).code, Result::ErrorTargetUnreachable) << vf;
     }
     if (up_room * (1 + 1e-6) <= l.max_acceleration) {
+      EXPECT_TRUE(validate(unholdable).ok()) << vf;
+      solved(unholdable);
+      unholdable.require_holdable_target = true;
       EXPECT_EQ(validate(unholdable).code, Result::ErrorTargetUnholdable) << vf;
     }
   }

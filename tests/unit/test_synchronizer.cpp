@@ -538,12 +538,12 @@ TEST(SynchronizerTest, ALineStretchedPastTheLongestSupportedDurationHasNoCommonD
   EXPECT_GT(d.value, tolerance::kMaxDuration);
 }
 
-TEST(SynchronizerTest, ARefusalBeyondTheSupportedDurationNamesTheDuration) {
-  // fuzz_sync regression input: a phase-synchronised line braking from a = 1995
-  // (a_max = 177.6) to rest, at a minimum duration of 1e6 s, far beyond the supported
-  // 1e4 s. Step 2 refuses there, and the refusal is ErrorOutOfRange on the duration,
-  // with its value; it used to name target_position and print the duration as its
-  // value ("the motion for target_position = 1000000").
+TEST(SynchronizerTest, ALineThatCannotLastTheMinimumDurationFallsBackToTime) {
+  // A phase-synchronised line braking from a = 1995 (a_max = 177.6) to rest, at a
+  // minimum duration of 1e6 s, far beyond the supported 1e4 s: step 2 cannot
+  // stretch the line that long within the tolerances. There is then no straight
+  // line, and the axes are synchronised in time, each valid (or, beyond the range,
+  // ErrorOutOfRange naming the duration).
   Input<2> in;
   in.synchronization = Synchronization::Phase;
   in.minimum_duration = 1e6;
@@ -556,11 +556,19 @@ TEST(SynchronizerTest, ARefusalBeyondTheSupportedDurationNamesTheDuration) {
   in.max_jerk << 11206.887238456475, 11206.887238456475;
   Trajectory<2> t;
   Validation d;
-  ASSERT_EQ(calculate(in, t, &d), Result::ErrorOutOfRange) << describe(d);
-  EXPECT_EQ(d.field, Field::Duration);
-  EXPECT_EQ(d.axis, -1);
-  EXPECT_GE(d.value, 1e6);
-  EXPECT_NE(describe(d).find("duration = "), std::string::npos) << describe(d);
+  const Result r = calculate(in, t, &d);
+  if (r == Result::ErrorOutOfRange) {
+    EXPECT_EQ(d.field, Field::Duration);
+    EXPECT_GE(d.value, 1e6);
+    EXPECT_NE(describe(d).find("duration = "), std::string::npos) << describe(d);
+    return;
+  }
+  ASSERT_EQ(r, Result::Finished) << describe(d);
+  EXPECT_EQ(t.synchronization(), Synchronization::Time);
+  EXPECT_GE(t.duration(), 1e6);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_TRUE(testing::ProfileIsValid(t.profile(i), detail::axis_problem(in, i))) << "axis " << i;
+  }
 }
 
 // Fuzzing (fuzz_sync crash-80d0f0e1…): seven collinear axes whose line holds a_max =
@@ -958,19 +966,27 @@ void expect_line_finished_or_out_of_range(const Input<N>& in, int axis) {
   if (res == Result::ErrorOutOfRange) {
     EXPECT_EQ(v.field, Field::TargetPosition);
     EXPECT_EQ(v.axis, axis);
-  } else {
+  } else if (t.synchronization() == Synchronization::Phase) {
     expect_phase_line_lasting(in, in.minimum_duration);
+  } else {
+    // No straight line lasting that long: time synchronisation, every axis valid.
+    EXPECT_EQ(t.synchronization(), Synchronization::Time);
+    EXPECT_GE(t.duration(), in.minimum_duration);
+    for (int i = 0; i < N; ++i) {
+      EXPECT_TRUE(testing::ProfileIsValid(t.profile(i), detail::axis_problem(in, i))) << "axis " << i;
+    }
   }
 }
 
-TEST(SynchronizerTest, ALineBeyondTheRangeThatStep2CannotStretchIsOutOfRangeNotNoSolution) {
+TEST(SynchronizerTest, ALineBeyondTheRangeThatStep2CannotStretchIsTimeOrOutOfRangeNotNoSolution) {
   // fuzz_sync 13fafc8a and e0521a32: every axis inside the supported range, the
   // line's own problem beyond it (its coordinate is the arc length: the start covers
   // 11646 before it can turn, 16740 in e0521a32). Stretched to 7496 s (9769 s), its
   // slow cruise carries the rounding of a velocity change of 4.3e4 (9.4e4) for the
   // whole cruise and ends 7.5e-8 (1.6e-7) off on its stored states, beyond the
   // range's contract (1.1e-8), so step 2 refuses it with ErrorOutOfRange; calculate()
-  // answered ErrorNoSolution. A valid profile, or ErrorOutOfRange naming an axis.
+  // answered ErrorNoSolution. A valid straight line, time synchronisation instead
+  // (valid), or ErrorOutOfRange naming an axis.
   {
     const double r[7][11] = {
       {0, -0, -0, 0, 0, 0, 521971.82204356423, -521971.82204356423, 521971.82204356423, -1.3498376236816547, 521971.82204356423},

@@ -40,9 +40,10 @@ const Row kRows[] = {
     // At v = 0.9 with a = -0.5 the velocity was at least 0.9 + 0.125 > 1 just before.
     {"target unreachable from above", [](AxisProblem& p) { p.target.velocity = 0.9; p.target.acceleration = -0.5; }, Result::ErrorTargetUnreachable, Field::TargetAcceleration},
     {"target unreachable from below", [](AxisProblem& p) { p.target.velocity = -0.9; p.target.acceleration = 0.5; }, Result::ErrorTargetUnreachable, Field::TargetAcceleration},
-    // At v = 0.9 with a = +0.5 the velocity still rises to 0.9 + 0.125 > 1 after arriving.
-    {"target unholdable above", [](AxisProblem& p) { p.target.velocity = 0.9; p.target.acceleration = 0.5; }, Result::ErrorTargetUnholdable, Field::TargetAcceleration},
-    {"target unholdable below", [](AxisProblem& p) { p.target.velocity = -0.9; p.target.acceleration = -0.5; }, Result::ErrorTargetUnholdable, Field::TargetAcceleration},
+    // At v = 0.9 with a = +0.5 the velocity still rises to 0.9 + 0.125 > 1 after
+    // arriving: refused only when holdable targets are required.
+    {"target unholdable above", [](AxisProblem& p) { p.target.velocity = 0.9; p.target.acceleration = 0.5; p.require_holdable_target = true; }, Result::ErrorTargetUnholdable, Field::TargetAcceleration},
+    {"target unholdable below", [](AxisProblem& p) { p.target.velocity = -0.9; p.target.acceleration = -0.5; p.require_holdable_target = true; }, Result::ErrorTargetUnholdable, Field::TargetAcceleration},
 };
 
 TEST(ValidateTest, EachBadFieldGivesItsCodeFieldAndAxis) {
@@ -61,6 +62,36 @@ TEST(ValidateTest, EachBadFieldGivesItsCodeFieldAndAxis) {
     EXPECT_EQ(prof.phase_count(), 1) << row.name;
     EXPECT_EQ(solve_for_duration(p, 10.0, prof), row.code) << row.name;
   }
+}
+
+TEST(ValidateTest, UnholdableTargetsArePlannedByDefault) {
+  // The motion to (0.9, +0.5) keeps |v| <= 1 up to its end; after it the velocity
+  // would rise to 1.025. Accepted and solved unless require_holdable_target is set.
+  AxisProblem p = ok_problem();
+  p.target = State{1, 0.9, 0.5};
+  EXPECT_TRUE(validate(p).ok()) << describe(validate(p));
+  Profile prof;
+  ASSERT_EQ(solve_min_time(p, prof), Result::Finished);
+  EXPECT_FALSE(holdable(prof.end_state(), p.limits));
+  EXPECT_TRUE(holdable(State{0, 0.5, 0.5}, p.limits));  // 0.5 + 0.125 <= 1
+  p.require_holdable_target = true;
+  EXPECT_EQ(validate(p).code, Result::ErrorTargetUnholdable);
+}
+
+TEST(ValidateTest, ReachabilityOfATargetDependsOnTheStart) {
+  // Arriving at v = 0.9 with a = -1 needs v >= 1.4 just before, unless the motion is
+  // already decelerating: from (1, -1) the hold of 0.1 s at a = -1 reaches it.
+  AxisProblem p{{0, 1, -1}, {0.095, 0.9, -1}, AxisLimits::symmetric(1, 1, 1)};
+  EXPECT_TRUE(validate(p).ok()) << describe(validate(p));
+  p.current = State{0, 0.5, 0};  // at rest in acceleration: the velocity before would be 1.4 > 1
+  const Validation v = validate(p);
+  EXPECT_EQ(v.code, Result::ErrorTargetUnreachable);
+  EXPECT_EQ(v.field, Field::TargetAcceleration);
+  EXPECT_DOUBLE_EQ(v.needed, 1.4);
+  EXPECT_DOUBLE_EQ(v.available, 0.5);
+  // Decelerating, with the apex level 1 + 0.125 < 1.4: still too slow for it.
+  p.current = State{0, 1, -0.5};
+  EXPECT_EQ(validate(p).code, Result::ErrorTargetUnreachable);
 }
 
 TEST(ValidateTest, StartStateOutsideTheLimitsIsValidInput) {

@@ -114,6 +114,10 @@ struct Validation {
   int axis = -1;                   ///< The offending axis (0-based), -1 when not per axis.
   double value = 0.0;              ///< The offending value.
   double bound = 0.0;              ///< The bound it violates (when there is one).
+  /// ErrorTargetUnreachable: the arrival level (v ± a²/(2 max_jerk), docs/math/reachability.md)
+  /// that a start must have to arrive at the target, and the one this start has.
+  double needed = 0.0;
+  double available = 0.0;  ///< see `needed`
 
   /// True when the input passed every check.
   [[nodiscard]] constexpr bool ok() const noexcept { return code == Result::Finished; }

@@ -40,6 +40,12 @@ inline constexpr double kLimit = 1e-12;
 /// of a 1.5 µs hold at v_min. With half, the margin covers that rounding.
 inline constexpr double kLimitSolver = kLimit / 2;
 
+/// Relative rounding of the arrival levels v ± a²/(2 j_max) within which a start
+/// still counts as able to arrive at a target that only some starts reach
+/// (docs/math/reachability.md §3): a start on the very jerk ramp that leads into the
+/// target has the target's levels up to a few ulps of the terms that form them.
+inline constexpr double kArrivalRounding = 8 * 2.220446049250313e-16;
+
 /// Largest magnitude of any input value. Beyond it the input is rejected with
 /// `Result::ErrorOutOfRange` rather than risking overflow in the closed forms.
 inline constexpr double kMaxMagnitude = 1e12;

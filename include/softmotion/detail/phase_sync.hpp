@@ -184,6 +184,33 @@ bool make_line(const Input<N>& in, LineProblem<N>& out) noexcept {
   return l.max_velocity > 0;
 }
 
+/// True when an axis profile written from a line (write_line_axis) keeps the axis's
+/// own velocity and acceleration limits from phase `first` on (past a brake the axis
+/// needs itself), at every phase border and at the velocity extremum inside a
+/// phase, within the limit tolerance (kLimit of the larger limit). Past the line's
+/// brake this holds by construction, the line's limits being the tightest of the
+/// axes' scaled ones; it is the guarantee that a phase-synchronised answer never
+/// takes an axis past its limits, whatever rounding the scaling by u_i adds.
+inline bool line_axis_within_limits(const Profile& p, const AxisLimits& l, int first) noexcept {
+  const double tv = tolerance::scaled(tolerance::kLimit, std::fmax(l.max_velocity, -l.min_velocity));
+  const double ta = tolerance::scaled(tolerance::kLimit, std::fmax(l.max_acceleration, -l.min_acceleration));
+  auto velocity_ok = [&](double v) { return v <= l.max_velocity + tv && v >= l.min_velocity - tv; };
+  for (int k = first; k < p.phase_count(); ++k) {
+    const State& e = p.phase_start_state(k + 1);
+    if (!velocity_ok(e.velocity) || e.acceleration > l.max_acceleration + ta || e.acceleration < l.min_acceleration - ta) {
+      return false;
+    }
+    const State& s = p.phase_start_state(k);
+    const double j = p.phase(k).jerk;
+    // v(τ) = v + a τ + j τ²/2 has its extremum where a + j τ = 0, inside the phase.
+    if (j != 0 && s.acceleration * j < 0 && -s.acceleration / j < p.phase(k).duration &&
+        !velocity_ok(s.velocity - 0.5 * s.acceleration * s.acceleration / j)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// Axis `out` of a phase-synchronised motion, x(t) = start.position + u s(t) for the
 /// line's profile `line` (which starts at s = 0): the line's phases with their jerks
 /// times u, and as the state at the end of each phase the line's stored state times

@@ -106,7 +106,8 @@ class OnlineGenerator {
     if (in.axes() != a.axes()) return true;
     if (in.synchronization != a.synchronization || in.control_interface != a.control_interface ||
         in.minimum_duration != a.minimum_duration || in.duration_discretization != a.duration_discretization ||
-        in.control_period != a.control_period || in.duration_sets != a.duration_sets) {
+        in.control_period != a.control_period || in.duration_sets != a.duration_sets ||
+        in.require_holdable_target != a.require_holdable_target) {
       return true;
     }
     // Bitwise comparisons of whole vectors (this runs every cycle): a value that is

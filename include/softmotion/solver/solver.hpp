@@ -5,6 +5,7 @@
 #include "softmotion/core/limits.hpp"
 #include "softmotion/core/result.hpp"
 #include "softmotion/core/state.hpp"
+#include "softmotion/core/tolerance.hpp"
 #include "softmotion/detail/prepared_axis.hpp"
 #include "softmotion/export.hpp"
 #include "softmotion/profile/duration_set.hpp"
@@ -16,15 +17,40 @@ namespace softmotion {
 ///
 /// Preconditions (checked by `validate`, reported as result codes): every value
 /// finite and below `tolerance::kMaxMagnitude`; valid limits; the target velocity
-/// and acceleration inside the limits and reachable (a target with `a < 0` needs
-/// `v + a²/(2 j_max) <= max_velocity`, one with `a > 0` needs
-/// `v - a²/(2 j_max) >= min_velocity`). The current state may be outside the
-/// limits: the profile then starts with a brake pre-profile (ALGORITHM.md §5).
+/// and acceleration inside the limits. A target that only some starts can arrive
+/// at without crossing a velocity limit (one with `a < 0` and
+/// `v + a²/(2 j_max) > max_velocity`, or the mirror) must be arrivable from
+/// `current` (docs/math/reachability.md); otherwise `ErrorTargetUnreachable`. The
+/// current state may be outside the limits: the profile then starts with a brake
+/// pre-profile (docs/math/brake.md).
+///
+/// A target whose acceleration cannot return to zero within the velocity limits
+/// after arriving (`a > 0` and `v + a²/(2 j_max) > max_velocity`, or the mirror) is
+/// accepted: the motion to it keeps every limit up to its end, and what follows is
+/// the caller's (docs/online.md "After the end"). Set `require_holdable_target` to
+/// refuse such targets with `ErrorTargetUnholdable`.
 struct AxisProblem {
   State current;      ///< start state
   State target;       ///< target state
   AxisLimits limits;  ///< kinematic limits
+  bool require_holdable_target = false;  ///< refuse targets that cannot be held after arriving
 };
+
+/// True when `state` can be held within `limits`: its velocity and acceleration lie
+/// inside them and the acceleration can return to zero at the jerk limit before the
+/// velocity crosses a limit (`v + a|a|/(2 max_jerk)` within the velocity limits),
+/// within the limit tolerance of core/tolerance.hpp. A trajectory may end in a state
+/// that is not holdable (a target validate() accepts by default): what follows its
+/// end then crosses a velocity limit unless it brakes (docs/online.md).
+[[nodiscard]] inline bool holdable(const State& state, const AxisLimits& limits) noexcept {
+  const double vs = limits.max_velocity > -limits.min_velocity ? limits.max_velocity : -limits.min_velocity;
+  const double as = limits.max_acceleration > -limits.min_acceleration ? limits.max_acceleration : -limits.min_acceleration;
+  const double tv = tolerance::scaled(tolerance::kLimit, vs), ta = tolerance::scaled(tolerance::kLimit, as);
+  const double a = state.acceleration, v = state.velocity;
+  const double settled = v + a * (a < 0 ? -a : a) / (2 * limits.max_jerk);  // the velocity once a is back at 0
+  return a <= limits.max_acceleration + ta && a >= limits.min_acceleration - ta && v <= limits.max_velocity + tv &&
+         v >= limits.min_velocity - tv && settled <= limits.max_velocity + tv && settled >= limits.min_velocity - tv;
+}
 
 /// Check `problem`; `axis` is copied into the report (use -1 for a lone axis).
 /// Never allocates.

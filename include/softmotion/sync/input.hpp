@@ -55,7 +55,7 @@ struct Input {
   Vector<N> current_acceleration;  ///< [unit/s²] start acceleration (likewise)
   Vector<N> target_position;       ///< [unit] target position (ignored by velocity-controlled axes)
   Vector<N> target_velocity;       ///< [unit/s] target velocity, within [min_velocity, max_velocity]
-  Vector<N> target_acceleration;   ///< [unit/s²] target acceleration, within the limits and holdable
+  Vector<N> target_acceleration;   ///< [unit/s²] target acceleration, within the limits (docs/math/reachability.md)
   Vector<N> max_velocity;          ///< [unit/s] > 0
   Vector<N> max_acceleration;      ///< [unit/s²] > 0
   Vector<N> max_jerk;              ///< [unit/s³] > 0
@@ -66,6 +66,11 @@ struct Input {
   ControlInterface control_interface = ControlInterface::Position;      ///< for every axis ...
   std::optional<AxisArray<ControlInterface, N>> per_axis_control_interface;  ///< ... unless given per axis
   std::optional<NormLimits> norm_limits;  ///< with Phase: limits on |v|, |a|, |j| of the straight line
+
+  /// Refuse (ErrorTargetUnholdable) a target whose acceleration cannot return to zero
+  /// within the velocity limits after arriving. By default such a target is planned
+  /// (every limit holds up to its end) and Trajectory::end_state_holdable says so.
+  bool require_holdable_target = false;
 
   double minimum_duration = 0.0;  ///< [s] the synchronised duration is at least this
   DurationDiscretization duration_discretization = DurationDiscretization::Continuous;  ///< any duration, or a multiple of control_period

@@ -28,6 +28,7 @@ inline AxisProblem axis_problem(const Input<N>& in, int i) noexcept {
   p.limits.min_velocity = in.min_velocity ? (*in.min_velocity)[i] : -in.max_velocity[i];
   p.limits.min_acceleration = in.min_acceleration ? (*in.min_acceleration)[i] : -in.max_acceleration[i];
   if (in.interface_of(i) == ControlInterface::Velocity) p.target.position = p.current.position;
+  p.require_holdable_target = in.require_holdable_target;
   return p;
 }
 
@@ -317,6 +318,68 @@ template <int N>
 }
 
 namespace detail {
+/// Phase synchronisation (paper §III-B): when the data are collinear, one 1-D motion
+/// along the line, written onto every axis. True when it answered (the trajectory
+/// filled, Synchronization::Phase); false when there is no straight line within
+/// every axis's own limits, and calculate() synchronises in time instead: data that
+/// are not collinear, a velocity-controlled axis, a line problem the 1-D solver
+/// refuses, a duration it cannot take, or an axis taken past its own limits
+/// (line_axis_within_limits). The line's limits mix the axes' limits, so a start
+/// inside every axis's own limits can lie outside the line's admissible set, and the
+/// line's brake would take an axis past its velocity limit: that answer is refused.
+template <int N>
+bool straight_line(const Input<N>& in, Trajectory<N>& traj) noexcept {
+  using Access = detail::TrajectoryAccess<N>;
+  const int n = in.axes();
+  for (int i = 0; i < n; ++i) {
+    if (in.interface_of(i) != ControlInterface::Position) return false;
+  }
+  LineProblem<N> lp;
+  if (!make_line<N>(in, lp) || !validate(lp.line).ok()) return false;
+  Profile line;
+  DurationSet set;
+  if (solve_min_time(lp.line, line, &set) != Result::Finished) return false;
+  const bool discrete = in.duration_discretization == DurationDiscretization::Discrete;
+  const double period = discrete ? in.control_period : 0.0;
+  double T = std::fmax(line.duration(), in.minimum_duration);
+  for (int it = 0; it < 16; ++it) {
+    if (discrete) T = next_multiple(T, in.control_period);
+    if (accepts(set, line.duration(), T, period)) break;
+    T = set.next_feasible(T);
+  }
+  // (Not stretched beyond the longest supported duration, as no axis is below.)
+  const bool stretch = std::fabs(T - line.duration()) > lasting_band(T, period);
+  if (!std::isfinite(T) || (T > tolerance::kMaxDuration && stretch) || !accepts(set, line.duration(), T, period)) {
+    return false;
+  }
+  if (stretch && (stretch_line(lp, set, line, T, period) != Result::Finished ||
+                  (discrete && !on_grid(line.duration(), T, period, line.phase_count())))) {
+    return false;
+  }
+  for (int i = 0; i < n; ++i) {
+    Profile& prof = Access::profile(traj, i);
+    write_line_axis(line, State{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]}, lp.u[i],
+                    prof);
+    // The line's brake (a line start outside its admissible set) is an axis's own
+    // only where that axis starts outside its own: every other axis keeps its limits
+    // from the start on.
+    const AxisProblem ap = axis_problem(in, i);
+    const bool outside = !holdable(ap.current, ap.limits);
+    if (!line_axis_within_limits(prof, ap.limits, outside ? prof.brake_phase_count() : 0)) return false;
+    Access::set(traj, i) = set;
+    Access::set_known(traj, i, true);
+  }
+  // Each axis's own optimum is reported for information (independent_min_durations).
+  for (int i = 0; i < n; ++i) {
+    Profile own;
+    Access::min_durations(traj)[i] = solve_min_time(axis_problem(in, i), own) == Result::Finished
+                                         ? own.duration()
+                                         : std::numeric_limits<double>::quiet_NaN();
+  }
+  Access::finish(traj, T, Synchronization::Phase, false);
+  return true;
+}
+
 /// calculate() past the lone-axis lane: every input. Kept out of line so that
 /// the lane's callers do not pay this function's register saves.
 template <int N>
@@ -355,69 +418,11 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
   // A profile of duration d is taken as lasting T within lasting_band.
   auto lasts = [&](double d, double T) noexcept { return std::fabs(T - d) <= detail::lasting_band(T, period); };
 
-  // Phase synchronisation: one motion along the line.
+  // Phase synchronisation: one motion along the line when there is one within
+  // every axis's limits (straight_line), else Time, reported by synchronization().
   bool norm_per_axis = false;
   if (in.synchronization == Synchronization::Phase) {
-    bool all_position = true;
-    for (int i = 0; i < n; ++i) all_position = all_position && in.interface_of(i) == ControlInterface::Position;
-    detail::LineProblem<N> lp;
-    if (all_position && detail::make_line<N>(in, lp)) {
-      Profile line;
-      DurationSet set;
-      const Result r = solve_min_time(lp.line, line, &set);
-      if (r != Result::Finished) return fail(r, Field::TargetPosition, -1, 0.0);
-      double T = std::fmax(line.duration(), in.minimum_duration);
-      for (int it = 0; it < 16; ++it) {
-        if (discrete) T = detail::next_multiple(T, in.control_period);
-        if (detail::accepts(set, line.duration(), T, period)) break;
-        T = set.next_feasible(T);
-      }
-      if (!std::isfinite(T)) return fail(Result::ErrorNoCommonDuration, Field::MinimumDuration, -1, T);
-      // The line is not stretched beyond the longest supported duration, as no axis
-      // is below; whether it must be stretched is `lasts`, as there: a discrete
-      // duration 8e-5 s past an optimum of 6.8e6 s (1.2e-11 of it, a period of 1e-4 s)
-      // is a stretch, which step 2 refuses beyond kMaxDuration (fuzzing: that refusal
-      // was reported as ErrorOutOfRange).
-      if (T > tolerance::kMaxDuration && !lasts(line.duration(), T)) {
-        return fail(Result::ErrorNoCommonDuration, Field::Duration, -1, T);
-      }
-      if (!detail::accepts(set, line.duration(), T, period)) return no_solution(Field::None, -1, T);
-      if (!lasts(line.duration(), T)) {
-        Result rl = detail::stretch_line(lp, set, line, T, period);
-        // (A stretched line off the grid: as for an axis below, on_grid.)
-        if (rl == Result::Finished && discrete && !detail::on_grid(line.duration(), T, period, line.phase_count())) {
-          rl = Result::ErrorOutOfRange;
-        }
-        if (rl != Result::Finished) {
-          const Result rn = no_solution(Field::None, -1, T);
-          if (rn != Result::ErrorNoSolution || rl != Result::ErrorOutOfRange) return rn;
-          // Every axis inside the range, but the line's own problem beyond it (its
-          // coordinate is the arc length, up to sqrt(n) times the largest axis's
-          // travel), and double precision cannot stretch it within the tolerances:
-          // its answer missed on its stored states (fuzz_sync e0521a32). Named after
-          // the axis with the largest share of the line.
-          int k = 0;
-          for (int i = 1; i < n; ++i) k = std::fabs(lp.u[i]) > std::fabs(lp.u[k]) ? i : k;
-          return fail(rl, Field::TargetPosition, k, in.target_position[k]);
-        }
-      }
-      for (int i = 0; i < n; ++i) {
-        detail::write_line_axis(line, State{in.current_position[i], in.current_velocity[i], in.current_acceleration[i]},
-                                lp.u[i], Access::profile(traj, i));
-        Access::set(traj, i) = set;
-        Access::set_known(traj, i, true);
-        Access::min_durations(traj)[i] = line.duration();
-      }
-      // Each axis's own optimum is reported for information (independent_min_durations).
-      for (int i = 0; i < n; ++i) {
-        Profile own;
-        const AxisProblem ap = detail::axis_problem(in, i);
-        Access::min_durations(traj)[i] =
-            solve_min_time(ap, own) == Result::Finished ? own.duration() : std::numeric_limits<double>::quiet_NaN();
-      }
-      Access::finish(traj, T, Synchronization::Phase, false);
-      return Result::Finished;
-    }
+    if (detail::straight_line<N>(in, traj)) return Result::Finished;
     norm_per_axis = in.norm_limits.has_value();
   }
 
@@ -712,8 +717,15 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
 /// resized, allocating, when its axis count differs from the input's).
 template <int N>
 [[nodiscard]] Result calculate(const Input<N>& in, Trajectory<N>& traj, Validation* details = nullptr) noexcept {
-  if (in.axes() == 1 && detail::lone_axis_lane(in, traj)) return Result::Finished;
-  return detail::calculate_general(in, traj, details);
+  const Result r = in.axes() == 1 && detail::lone_axis_lane(in, traj) ? Result::Finished
+                                                                       : detail::calculate_general(in, traj, details);
+  if (r == Result::Finished) {
+    for (int i = 0; i < in.axes(); ++i) {
+      detail::TrajectoryAccess<N>::set_holdable(traj, i,
+                                                holdable(traj.profile(i).end_state(), detail::axis_problem(in, i).limits));
+    }
+  }
+  return r;
 }
 
 }  // namespace softmotion

@@ -101,6 +101,11 @@ class Trajectory {
   [[nodiscard]] std::optional<double> first_time_at_position(int axis, double position) const noexcept {
     return profiles_[static_cast<std::size_t>(axis)].first_time_at_position(position);
   }
+  /// True when `axis` ends in a state it can hold within its limits (`holdable`):
+  /// false for a target whose acceleration cannot return to zero before its velocity
+  /// crosses a limit, which calculate() accepts unless Input::require_holdable_target
+  /// is set. After the end such an axis must brake (OnlineGenerator does, docs/online.md).
+  [[nodiscard]] bool end_state_holdable(int axis) const noexcept { return holdable_[static_cast<std::size_t>(axis)]; }
   /// The synchronisation actually applied: Phase requested on non-collinear data
   /// (or with a velocity-controlled axis) falls back to Time.
   [[nodiscard]] Synchronization synchronization() const noexcept { return applied_; }
@@ -113,6 +118,7 @@ class Trajectory {
     detail::resize_axes<Profile, N>(profiles_, axes);
     detail::resize_axes<DurationSet, N>(sets_, axes);
     detail::resize_axes<bool, N>(set_known_, axes);
+    detail::resize_axes<bool, N>(holdable_, axes);
     detail::resize_axes<int, N>(order_, axes);
     detail::resize_axes<detail::PreparedAxis, N>(prepared_, axes);
     detail::resize_axes<N>(min_durations_, axes);
@@ -124,6 +130,7 @@ class Trajectory {
   AxisArray<Profile, N> profiles_{};
   AxisArray<DurationSet, N> sets_{};
   AxisArray<bool, N> set_known_{};
+  AxisArray<bool, N> holdable_{};
   AxisArray<int, N> order_{};  // the calculation's scratch: axes by increasing own optimum
   AxisArray<detail::PreparedAxis, N> prepared_{};  // the calculation's scratch: each axis's set-up
   Vector<N> min_durations_;
@@ -139,6 +146,9 @@ struct TrajectoryAccess {
   static Profile& profile(Trajectory<N>& t, int i) noexcept { return t.profiles_[static_cast<std::size_t>(i)]; }
   static DurationSet& set(Trajectory<N>& t, int i) noexcept { return t.sets_[static_cast<std::size_t>(i)]; }
   static void set_known(Trajectory<N>& t, int i, bool known) noexcept { t.set_known_[static_cast<std::size_t>(i)] = known; }
+  static void set_holdable(Trajectory<N>& t, int i, bool holdable) noexcept {
+    t.holdable_[static_cast<std::size_t>(i)] = holdable;
+  }
   static Vector<N>& min_durations(Trajectory<N>& t) noexcept { return t.min_durations_; }
   static int& order(Trajectory<N>& t, int k) noexcept { return t.order_[static_cast<std::size_t>(k)]; }
   static PreparedAxis& prepared(Trajectory<N>& t, int i) noexcept { return t.prepared_[static_cast<std::size_t>(i)]; }
