@@ -10,6 +10,7 @@ add_library(softmotion
   solver/family_udu.cpp
   solver/line_axis.cpp
   solver/lone_axis.cpp
+  solver/monotone.cpp
   solver/prepared.cpp
   solver/rest_to_rest.cpp
   solver/slow_cruise.cpp

@@ -113,7 +113,7 @@ bool is_valid(Candidate& c, const Problem1& q, const Tolerances& tol) noexcept {
 }
 
 bool ends_within_rounding(const Candidate& c, const Problem1& q, const Tolerances& tol) noexcept {
-  constexpr double kFraction = 1e-3;  // emit_step1's "accurate"
+  constexpr double kFraction = kAccurate;  // emit_step1's "accurate"
   const double ev = std::fabs(c.end_v - q.vf), ep = std::fabs(c.end_p - q.D);
   if (!(std::fabs(c.end_a - q.af) <= kFraction * tol.a)) return false;
   if (ev <= kFraction * tol.v && ep <= kFraction * tol.p) return true;

@@ -24,11 +24,19 @@ struct Pulse {
   double displacement = 0;  // position change over the pulse
 };
 /// Always succeeds for accelerations within [a_min, a_max].
+///
+/// `v_tolerance`: the direct ramp from a_s to a_e is taken when it ends within that
+/// of v_e. Where both end accelerations lie on the side opposite to the pulse's
+/// direction, the time-optimal change is discontinuous at the ramp: a velocity
+/// change the ramp misses by δ > 0 needs a detour through the other sign of
+/// acceleration, 4 |a|/j longer however small δ is (docs/math/seven_segment.md §3.1),
+/// and a velocity-interface answer within the end tolerance is the ramp (0 keeps the
+/// exact pulse, what the closed forms that solve for other unknowns need).
 void velocity_pulse(double a_s, double v_s, double a_e, double v_e, double a_max, double a_min, double j,
-                    Pulse& out) noexcept;
+                    Pulse& out, double v_tolerance = 0) noexcept;
 /// velocity_pulse without the displacement (left 0), for callers that integrate the phases anyway.
 void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double a_max, double a_min, double j,
-                          Pulse& out) noexcept;
+                          Pulse& out, double v_tolerance = 0) noexcept;
 
 /// A fixed-duration pulse - cruise - pulse (phases 0-2, 3, 4-6) whose cruise time
 /// T - T1 - T2 came out negative, within kNegativeDurationTolerance of the phases:

@@ -6,6 +6,7 @@
 // fixed-duration form takes it from T and reports the position reached.
 #include <cmath>
 
+#include "monotone.hpp"
 #include "families.hpp"
 
 namespace softmotion::detail {
@@ -45,8 +46,8 @@ double make_cruise(Candidate& c, const Problem1& q, double V, double v_limit, Pu
   c.family = V == q.v_max ? Family::CruiseMax : Family::CruiseMin;
   V = cruise_level(q, V, v_limit);
   auto pulse = displacements ? velocity_pulse : velocity_pulse_shape;
-  pulse(q.a0, q.v0, 0.0, V, q.a_max, q.a_min, q.j, p1);
-  pulse(0.0, V, q.af, q.vf, q.a_max, q.a_min, q.j, p2);
+  pulse(q.a0, q.v0, 0.0, V, q.a_max, q.a_min, q.j, p1, 0.0);
+  pulse(0.0, V, q.af, q.vf, q.a_max, q.a_min, q.j, p2, 0.0);
   c.n = 0;
   for (int i = 0; i < 3; ++i) c.push(p1.t[i], p1.jerk[i]);
   c.push(0.0, 0.0);

@@ -63,8 +63,8 @@ Result prepare(const AxisProblem& problem, Prepared& out, bool validated) noexce
     direct.brake.v0 = direct.brake.v = problem.current.velocity;
     direct.brake.a0 = direct.brake.a = problem.current.acceleration;
     after_brake(direct);
-    CandidateList found;
-    if (sorted_candidates(direct, found, Types::Both, true) > 0) {
+    Profile scratch;
+    if (min_time_prepared(direct, scratch, nullptr) == Result::Finished) {
       out = direct;
       return prepared();
     }
@@ -376,6 +376,30 @@ bool feasible_after_brake(const Prepared& pr, double T) noexcept {
 }
 
 namespace {
+// The velocity pulse (the fastest change to (vf, af) with the position free, the
+// critical length's motion) when it ends within `band` of the target position: no
+// profile is shorter. sorted_candidates asks it within the strict band of
+// fixed-duration feasibility (strict_position, as step 2 and the duration set decide
+// at rounding level; band < 0 stands for it). The closed forms solve for D exactly
+// and find it only as a degenerate root (a double root where the profile is a
+// single jerk ramp along which the target lies), which rounding may lose: the ramp
+// into a target on the start's own jerk arc was found only as a detour 40 % longer.
+// optimal_type searches both types exactly when D lies within rounding of the
+// critical length, so only those searches (and the duration sets, which take every
+// extremal) ask for it.
+void add_direct_pulse(const Prepared& pr, CandidateList& list, double band) noexcept {
+  const Problem1& q = pr.q;
+  Pulse direct;
+  velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, direct);
+  if (band < 0) band = strict_position(q, pr.tol, direct.duration);
+  if (!(std::fabs(direct.displacement - q.D) <= band)) return;
+  Candidate c;
+  c.n = 0;
+  c.family = Family::Velocity;
+  for (int i = 0; i < 3; ++i) c.push(direct.t[i], direct.jerk[i]);
+  if (is_valid(c, q, pr.tol)) list.add(c);
+}
+
 // A forward-only axis's stop-and-go candidates (sorted_candidates). Out of line:
 // only such axes pay for its pulses and candidates on the stack.
 #if defined(__GNUC__) || defined(__clang__)
@@ -392,9 +416,6 @@ void add_stop_and_go(const Prepared& pr, CandidateList& list) noexcept {
   // the set began at that later duration, or said nothing of the gap between the
   // exact optimum and the stop-and-go motion, where nothing reaches the target
   // (fuzzing: both directions of disagreement with step 2).
-  // The direct velocity pulse too, when it ends within the tolerance: it is then
-  // shorter than any profile, and the stop-and-go candidate must not hide it
-  // from step 1 (which otherwise takes it only when no candidate is found).
   Pulse p1, p2;
   velocity_pulse(q.a0, q.v0, 0.0, 0.0, q.a_max, q.a_min, q.j, p1);
   velocity_pulse(0.0, 0.0, q.af, q.vf, q.a_max, q.a_min, q.j, p2);
@@ -407,15 +428,10 @@ void add_stop_and_go(const Prepared& pr, CandidateList& list) noexcept {
     for (int i = 0; i < 3; ++i) stop.push(p2.t[i], p2.jerk[i]);
     if (is_valid(stop, q, pr.tol)) {
       list.add(stop);
-      Pulse direct;
-      velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, direct);
-      if (std::fabs(direct.displacement - q.D) <= pr.tol.p) {
-        Candidate c;
-        c.n = 0;
-        c.family = Family::Velocity;
-        for (int i = 0; i < 3; ++i) c.push(direct.t[i], direct.jerk[i]);
-        if (is_valid(c, q, pr.tol)) list.add(c);
-      }
+      // The direct velocity pulse too, when it ends within the tolerance: it is then
+      // shorter than any profile, and the stop-and-go candidate must not hide it
+      // from step 1 (which otherwise takes it only when no candidate is found).
+      add_direct_pulse(pr, list, pr.tol.p);
     }
   }
 }
@@ -434,6 +450,7 @@ int sorted_candidates(const Prepared& pr, CandidateList& list, Types types, bool
     list.add(zero);
   }
   if (q.v_min == 0) add_stop_and_go(pr, list);
+  if (types == Types::Both) add_direct_pulse(pr, list, -1.0);
   position_candidates(q, pr.tol, list, types);
   if (best_only) {
     // The time-optimal profile alone: one pass and at most one copy (a candidate

@@ -180,6 +180,10 @@ inline int optimum_candidates(const Prepared& pr, CandidateList& list) noexcept 
   return list.n;
 }
 
+/// Step 1 on a prepared problem: the time-optimal profile (brake included) and, when
+/// `durations` is given, its duration set; the answer of solve_min_time.
+Result min_time_prepared(const Prepared& pr, Profile& profile, DurationSet* durations) noexcept;
+
 /// Step 2 after the brake, T >= 0. Writes the profile (brake included).
 /// `cheap_only`: answer Working, without computing the extremal profiles of
 /// duration T, when neither a closed form nor the slowing velocity motion within

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "monotone.hpp"
 #include "prepared.hpp"
 #include "softmotion/core/tolerance.hpp"
 #include "rest_to_rest.hpp"
@@ -28,30 +29,6 @@ bool position_reachable(const Prepared& pr) noexcept {
 // the tests count its firings through stats().
 bool safety_net_duration(const Prepared& pr, double& T_out) noexcept {
   const Problem1& q = pr.q;
-  if (const int sign = forced_acceleration_sign(q, pr.tol.v_limit); sign != 0) {
-    // Its durations are bounded (docs/math/reachability.md §4): 64 probes up to the
-    // bound, the first feasible one's gap bisected.
-    const double bound = monotone_duration_bound(q, sign);
-    double prev = 0;
-    if (feasible_after_brake(pr, 0)) {
-      T_out = 0;
-      return true;
-    }
-    for (int s = 1; s <= 64; ++s) {
-      const double t = bound * s / 64;
-      if (feasible_after_brake(pr, t)) {
-        double lo = prev, hi = t;
-        for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
-          const double mid = 0.5 * (lo + hi);
-          (feasible_after_brake(pr, mid) ? hi : lo) = mid;
-        }
-        T_out = hi;
-        return true;
-      }
-      prev = t;
-    }
-    return false;
-  }
   const double scale = q.a_max / q.j + std::fmax(q.v_max, -q.v_min) / q.a_max +
                        std::fabs(q.D) / std::fmax(q.v_max, -q.v_min) + 1e-9;
   double prev = 0;
@@ -215,7 +192,99 @@ bool tail_blocked(const Prepared& pr, const CandidateList& list, const double* a
   return !feasible_after_brake(pr, 2 * at[n - 1] + 1);
 }
 
+// Whether the motion reaches the target at T within half the position tolerance:
+// feasible_after_brake, or the extremals of duration T end that close to it. The
+// duration sets of the motions that must keep the sign of their acceleration are
+// decided by it, and step 2 answers what they contain (extremal_within_tolerance).
+bool reaches_within_tolerance(const Prepared& pr, double T) noexcept {
+  if (feasible_after_brake(pr, T)) return true;
+  Candidate lo, hi;
+  const double margin = 0.5 * pr.tol.p;
+  return reachable_range(pr, T, lo, hi) && pr.q.D >= lo.end_p - margin && pr.q.D <= hi.end_p + margin;
+}
+
+// The set of a motion that must keep the sign of its acceleration
+// (forced_acceleration_sign): its durations lie in the range of the velocity motion
+// between the same states (monotone_duration_range), and where its windows are
+// narrow (a target within rounding of a jerk ramp of the start) the position
+// equations may miss an extremal, whose duration would be an edge of the set. The
+// breakpoints are therefore the candidates' durations and 32 equal steps of that
+// range; each gap is decided by its midpoint (reaches_within_tolerance), every change
+// of status between neighbouring midpoints (or the optimum and the first one) is
+// bisected to its edge, and everything past the range is blocked
+// (docs/math/reachability.md §4). False when not such a motion.
+bool bounded_duration_set(const Prepared& pr, const CandidateList& list, DurationSet& ds) noexcept {
+  const int sign = forced_acceleration_sign(pr.q, pr.tol.v_limit);
+  double shortest = 0, longest = 0;
+  if (!(sign == -1 || sign == 1) || !monotone_duration_range(pr.q, sign, shortest, longest)) return false;
+  constexpr int kSteps = 32;
+  double at[CandidateList::kMax + kSteps + 2];
+  int n = 0;
+  const double t0 = list.c[0].duration;
+  for (int i = 0; i < list.n; ++i) at[n++] = list.c[i].duration;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double t = shortest + (longest - shortest) * k / kSteps;
+    if (t > t0) at[n++] = t;  // (nothing before the optimum is feasible)
+  }
+  for (int i = 1; i < n; ++i) {  // insertion sort (a few dozen entries)
+    const double x = at[i];
+    int k = i - 1;
+    for (; k >= 0 && at[k] > x; --k) at[k + 1] = at[k];
+    at[k + 1] = x;
+  }
+  ds = DurationSet{};
+  ds.t_min = t0;
+  const double inf = std::numeric_limits<double>::infinity();
+  Interval blocked[CandidateList::kMax + kSteps + 2];
+  int nb = 0;
+  double prev_mid = t0;       // the last point whose status is known ...
+  bool prev_feasible = true;  // ... and that status (t_min itself is feasible)
+  double open = t0;           // where the current feasible stretch or blocked interval began
+  for (int i = 0; i + 1 < n; ++i) {
+    const double lo = at[i], hi = at[i + 1];
+    if (!(hi > lo)) continue;
+    const double mid = 0.5 * (lo + hi);
+    const bool feasible = reaches_within_tolerance(pr, mid);
+    if (feasible != prev_feasible) {
+      double a = prev_mid, b = mid;  // a has prev_feasible, b has feasible
+      for (int it = 0; it < 100 && b - a > 1e-15 * b; ++it) {
+        const double m = 0.5 * (a + b);
+        (reaches_within_tolerance(pr, m) == prev_feasible ? a : b) = m;
+      }
+      const double edge = feasible ? b : a;
+      if (!feasible) {
+        open = edge;
+      } else if (edge > open) {
+        blocked[nb++] = Interval{open, edge};
+      }
+    }
+    prev_mid = mid;
+    prev_feasible = feasible;
+  }
+  // Past the range nothing is feasible: the last blocked interval runs to infinity.
+  if (prev_feasible) {
+    double a = prev_mid, b = longest * (1 + 1e-9) + 1e-15;
+    if (!reaches_within_tolerance(pr, b)) {
+      for (int it = 0; it < 100 && b - a > 1e-15 * b; ++it) {
+        const double m = 0.5 * (a + b);
+        (reaches_within_tolerance(pr, m) ? a : b) = m;
+      }
+    }
+    open = a;
+  }
+  blocked[nb++] = Interval{open, inf};
+  if (nb > DurationSet::kMaxBlocked) {
+    ++stats().merged_blocked;
+    blocked[DurationSet::kMaxBlocked - 1].hi = blocked[nb - 1].hi;
+    nb = DurationSet::kMaxBlocked;
+  }
+  ds.n_blocked = nb;
+  for (int i = 0; i < nb; ++i) ds.blocked[i] = blocked[i];
+  return true;
+}
+
 void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSet& ds) noexcept {
+  if (bounded_duration_set(pr, list, ds)) return;
   ds = DurationSet{};
   ds.t_min = list.c[0].duration;
   // Each gap between consecutive breakpoints is either wholly feasible or wholly
@@ -262,6 +331,16 @@ void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSe
 // 0 when T is feasible (a breakpoint itself, or in a feasible gap), -1 when T lies
 // before the first breakpoint.
 int blocked_stretch(const Prepared& pr, const CandidateList& list, double T, Interval& out) noexcept {
+  if (DurationSet set; bounded_duration_set(pr, list, set)) {
+    if (T < set.t_min) return -1;
+    for (int b = 0; b < set.n_blocked; ++b) {
+      if (T > set.blocked[b].lo && T < set.blocked[b].hi) {
+        out = set.blocked[b];
+        return 1;
+      }
+    }
+    return 0;
+  }
   double at[CandidateList::kMax + 1];
   const int n = duration_breakpoints(pr, list, at);
   if (T < at[0]) return -1;
@@ -310,6 +389,59 @@ Result step1_failure(const Prepared& pr, double duration) noexcept {
   }
   return Result::ErrorOutOfRange;
 }
+
+// A motion that must keep the sign of its acceleration (forced_acceleration_sign)
+// whose target no closed form reached: its durations lie in the range of the
+// velocity motion between the same states (monotone_duration_range), and where
+// that range is narrow (a target on, or within rounding of, a jerk ramp of the
+// start) the position equations may have no root that rounding keeps, while the
+// extremals of a fixed duration are still there. The first duration of the range
+// at which they reach the target within half the position tolerance, by a scan
+// and a bisection; its profile by step 2, or the nearer extremal itself when the
+// target lies just outside the reachable positions. ErrorTargetUnreachable when no
+// duration reaches it (docs/math/reachability.md §4). The duration set is that
+// duration alone (conservative: the set's blocked interval starts there).
+Result bounded_min_time(const detail::Prepared& pr, int sign, Profile& profile, DurationSet* durations) noexcept {
+  double shortest = 0, longest = 0;
+  if (!detail::monotone_duration_range(pr.q, sign, shortest, longest)) return Result::ErrorTargetUnreachable;
+  const double margin = 0.5 * pr.tol.p;
+  detail::Candidate lo, hi;
+  auto reaches = [&](double T) {
+    return detail::reachable_range(pr, T, lo, hi) && pr.q.D >= lo.end_p - margin && pr.q.D <= hi.end_p + margin;
+  };
+  constexpr int kSamples = 64;
+  double T = -1, prev = shortest;
+  for (int k = 0; k <= kSamples && T < 0; ++k) {
+    const double t = shortest + (longest - shortest) * k / kSamples;
+    if (!reaches(t)) {
+      prev = t;
+      continue;
+    }
+    double a = prev, b = t;
+    for (int it = 0; it < 100 && k > 0 && b - a > 1e-15 * b; ++it) {
+      const double mid = 0.5 * (a + b);
+      (reaches(mid) ? b : a) = mid;
+    }
+    T = b;
+  }
+  if (T < 0 || !reaches(T)) return Result::ErrorTargetUnreachable;
+  ++detail::stats().safety_net;  // a miss of the closed forms, as the general safety net counts it
+  Profile found;  // (aside: a failure leaves the caller's profile untouched)
+  if (detail::profile_for_duration(pr, T, found) != Result::Finished) {
+    detail::build_profile(pr, pr.q.D < lo.end_p ? lo : hi, found);
+    if (!detail::reaches_target(pr, found)) return Result::ErrorTargetUnreachable;
+  }
+  profile = found;
+  if (durations) {
+    *durations = DurationSet{};
+    durations->t_min = profile.duration();
+    durations->n_blocked = 1;
+    durations->blocked[0] = Interval{profile.duration(), std::numeric_limits<double>::infinity()};
+  }
+  return Result::Finished;
+}
+
+}  // namespace
 
 Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationSet* durations) noexcept {
   const detail::Problem1& q = pr.q;
@@ -360,20 +492,13 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
       }
       return Result::Finished;
     }
-    const bool bounded = detail::forced_acceleration_sign(q, pr.tol.v_limit) != 0;
-    if (!bounded && !detail::position_reachable(pr)) return Result::ErrorPositionUnreachable;
-    double T;
-    const bool net_found = detail::safety_net_duration(pr, T);
-    // (A bounded problem's refusal runs the net by design; only a duration it finds
-    // is a miss of the closed forms.)
-    if (net_found || !bounded) ++detail::stats().safety_net;
-    if (!net_found) {
-      // A motion that must keep the sign of its acceleration covers a bounded
-      // range of displacements (docs/math/reachability.md §4), and no duration at
-      // all means the target position lies outside it (validate() has checked that
-      // the target's velocity and acceleration can be arrived at from this start).
-      return bounded ? Result::ErrorTargetUnreachable : detail::step1_failure(pr, 0.0);
+    if (const int sign = detail::forced_acceleration_sign(q, pr.tol.v_limit); sign == -1 || sign == 1) {
+      return detail::bounded_min_time(pr, sign, profile, durations);
     }
+    if (!detail::position_reachable(pr)) return Result::ErrorPositionUnreachable;
+    ++detail::stats().safety_net;
+    double T;
+    if (!detail::safety_net_duration(pr, T)) return detail::step1_failure(pr, 0.0);
     Profile found;  // (aside: a failure leaves the caller's profile untouched)
     const Result r2 = detail::profile_for_duration(pr, T, found);
     // (ErrorOutOfRange passes through: the blend could not be computed accurately.)
@@ -399,6 +524,7 @@ Result min_time_prepared(const detail::Prepared& pr, Profile& profile, DurationS
   return Result::Finished;
 }
 
+namespace {
 Result min_time(const AxisProblem& problem, Profile& profile, DurationSet* durations, bool validated,
                 PreparedAxis* keep = nullptr) noexcept {
   if (!validated) {

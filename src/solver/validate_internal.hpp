@@ -8,7 +8,7 @@
 #include "softmotion/core/result.hpp"
 #include "softmotion/core/state.hpp"
 #include "softmotion/core/tolerance.hpp"
-#include "problem.hpp"
+#include "monotone.hpp"
 
 namespace softmotion::detail {
 

@@ -22,7 +22,7 @@ constexpr double kOnLimit = 1e-9;
 }  // namespace
 
 void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double a_max, double a_min, double j,
-                          Pulse& out) noexcept {
+                          Pulse& out, double v_tolerance) noexcept {
   // One division: the pulse is evaluated inside the slowing-velocity Newton
   // iterations of step 2, a fifth of a 7-axis calculation, and divisions
   // dominate its latency.
@@ -66,7 +66,10 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
   const double top = larger(as, ae);
   const double band = 3 * tolerance::kTravelRelative * sq;
   const double root = std::sqrt(p2 > 0 ? p2 : 0.0);
-  double peak = p2 > top * top + band ? root : top;
+  // (Or the ramp ends within the caller's velocity tolerance: |j Δv - ramp_j| is j
+  // times what the ramp misses v_e by.)
+  const bool ramp_within_tolerance = std::fabs(dvj - ramp_j) <= v_tolerance * j;
+  double peak = p2 > top * top + band && !ramp_within_tolerance ? root : top;
   const bool held = peak > A;
   if (held) {
     // Never below a start or end acceleration that lies on the limit within
@@ -120,8 +123,8 @@ void velocity_pulse_shape(double a_s, double v_s, double a_e, double v_e, double
 }
 
 void velocity_pulse(double a_s, double v_s, double a_e, double v_e, double a_max, double a_min, double j,
-                    Pulse& out) noexcept {
-  velocity_pulse_shape(a_s, v_s, a_e, v_e, a_max, a_min, j, out);
+                    Pulse& out, double v_tolerance) noexcept {
+  velocity_pulse_shape(a_s, v_s, a_e, v_e, a_max, a_min, j, out, v_tolerance);
   // The three phases integrated with their known jerks ±j, 0, ∓j: the
   // arithmetic of a loop over out.jerk, without its divisions by 6.
   const double j0 = out.jerk[0], j6 = j0 * (1.0 / 6.0), j26 = out.jerk[2] * (1.0 / 6.0);

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <limits>
 
+#include "monotone.hpp"
 #include "brake.hpp"
 #include "families.hpp"
 #include "softmotion/detail/roots.hpp"
@@ -188,7 +189,7 @@ bool cruise_level(const Problem1& q, double T, double vc, const Tolerances& tol,
 
 bool velocity_for_duration(const Problem1& q, double T, const Tolerances& tol, Candidate& out) noexcept {
   Pulse fastest;
-  velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, fastest);
+  velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, fastest, ramp_tolerance(tol));
   if (T < fastest.duration * (1 - 1e-12) - 1e-15) return false;
   // The fastest pulse lengthened by a hold of `rest`: before it at (v0, a0), inside
   // it at its peak acceleration (its middle phase, a hold already), or after it at
@@ -254,7 +255,11 @@ void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, 
   // below it, scan for the blocked stretches and bisect their edges.
   double t_safe = 1e300;
   if (bounded) {
-    t_safe = monotone_duration_bound(q, sign);
+    double shortest = 0, longest = 0;
+    if (!monotone_duration_range(q, sign, shortest, longest)) longest = t_opt;
+    // (A scan point past the longest duration by a hair: its edge is then bisected
+    // between the last feasible sample and this one.)
+    t_safe = longest * (1 + 1e-9) + 1e-15;
   } else {
     const double levels[4] = {q.v0 + q.a0 * std::fabs(q.a0) / (2 * q.j), q.vf - q.af * std::fabs(q.af) / (2 * q.j),
                               q.v_max, q.v_min};

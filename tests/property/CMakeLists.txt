@@ -5,3 +5,4 @@ softmotion_add_test(test_sync_properties LABEL property SOURCES test_sync_proper
 softmotion_add_test(test_online_properties LABEL property SOURCES test_online_properties.cpp)
 softmotion_add_test(test_path_properties LABEL property SOURCES test_path_properties.cpp)
 softmotion_add_test(test_pose_properties LABEL property SOURCES test_pose_properties.cpp)
+softmotion_add_test(test_reachability_properties LABEL property SOURCES test_reachability_properties.cpp)

@@ -34,6 +34,8 @@ const char* family_name(ProblemFamily f) {
     case ProblemFamily::Edge: return "edge";
     case ProblemFamily::WideLimits: return "wide_limits";
     case ProblemFamily::LongDuration: return "long_duration";
+    case ProblemFamily::Unholdable: return "unholdable";
+    case ProblemFamily::SomeStarts: return "some_starts";
   }
   return "?";
 }
@@ -119,13 +121,82 @@ bool target_approachable_and_holdable(const AxisProblem& p) {
   return t.velocity + r <= l.max_velocity + tv && t.velocity - r >= l.min_velocity - tv;
 }
 
+State random_box_state(Rng& rng, const AxisLimits& l) {
+  return State{0.0, rng.uniform(l.min_velocity, l.max_velocity), rng.uniform(l.min_acceleration, l.max_acceleration)};
+}
+
+bool backward_start(Rng& rng, const AxisLimits& l, const State& target, int sign, int pieces, State& start,
+                    double& duration, std::vector<Phase>* motion, bool interior) {
+  if (motion) motion->clear();
+  if (!(sign * target.acceleration > 0)) return false;
+  const double j = l.max_jerk;
+  // A piece of jerk u lasting h that ends at s starts at s integrated over -h.
+  auto back = [](const State& s, double h, double u) {
+    return State{s.position - h * (s.velocity - h * (0.5 * s.acceleration - h * (u / 6.0))),
+                 s.velocity - h * (s.acceleration - h * (0.5 * u)), s.acceleration - h * u};
+  };
+  // The piece keeps the sign and the limits on the whole of it (a is linear in time,
+  // v has one extremum where a = 0, which the sign excludes inside the piece).
+  auto fits = [&](const State& s) {
+    return sign * s.acceleration > 0 && s.acceleration <= l.max_acceleration && s.acceleration >= l.min_acceleration &&
+           s.velocity <= l.max_velocity && s.velocity >= l.min_velocity;
+  };
+  State s = target;
+  duration = 0;
+  const double scale = l.max_acceleration / j + 0.5 * (l.max_velocity - l.min_velocity) / l.max_acceleration;
+  int made = 0;
+  for (int k = 0; k < 4 * pieces && made < pieces; ++k) {
+    const double choice = rng.uniform(0, 1);
+    const double u = interior ? rng.uniform(-0.9, 0.9) * j
+                     : choice < 0.35 ? -j : choice < 0.7 ? j : choice < 0.85 ? 0.0 : rng.uniform(-j, j);
+    double h = rng.uniform(0.0, 1.0) * scale;
+    State p = back(s, h, u);
+    for (int it = 0; it < 30 && !fits(p); ++it) {
+      h *= 0.5;
+      p = back(s, h, u);
+    }
+    if (!fits(p) || !(h > 0)) continue;
+    s = p;
+    duration += h;
+    ++made;
+    if (motion) motion->insert(motion->begin(), Phase{h, u});
+  }
+  start = s;
+  return made > 0;
+}
+
+AxisProblem random_some_starts_problem(Rng& rng, double& built_duration, bool asymmetric, std::vector<Phase>* motion,
+                                       bool interior) {
+  for (;;) {
+    AxisProblem p;
+    p.limits = random_limits(rng, asymmetric);
+    const AxisLimits& l = p.limits;
+    // A target only some starts reach (it cannot be approached from a = 0 inside the
+    // limits), or one doomed to leave them (a start built back from it may be doomed
+    // too: the motion into it keeps the sign of its acceleration either way).
+    State t = random_box_state(rng, l);
+    const double r = t.acceleration * t.acceleration / (2 * l.max_jerk);
+    const int sign = t.acceleration < 0 ? -1 : 1;
+    const bool only_some = sign < 0 ? t.velocity + r > l.max_velocity : t.velocity - r < l.min_velocity;
+    const bool doomed = sign < 0 ? t.velocity - r < l.min_velocity : t.velocity + r > l.max_velocity;
+    if (!only_some && !(doomed && rng.chance(0.5))) continue;
+    t.position = rng.uniform(-4, 4);
+    State s;
+    if (!backward_start(rng, l, t, sign, rng.integer(interior ? 2 : 1, 4), s, built_duration, motion, interior)) continue;
+    p.current = s;
+    p.target = t;
+    if (validate(p).ok()) return p;
+  }
+}
+
 AxisProblem random_problem(Rng& rng, ProblemFamily family) {
   // Some transforms (snapping, zeroing) can make the target invalid, or one that only
-  // some starts reach; these families keep to targets every start reaches (the
-  // Unholdable and Reachable families draw the others): draw again then.
+  // some starts reach; the classic families keep to targets every start reaches and
+  // can hold (the Unholdable and SomeStarts families draw the others): draw again then.
+  const bool classic = family != ProblemFamily::Unholdable && family != ProblemFamily::SomeStarts;
   for (;;) {
     AxisProblem p = random_problem_once(rng, family);
-    if (validate(p).ok() && target_approachable_and_holdable(p)) return p;
+    if (validate(p).ok() && (!classic || target_approachable_and_holdable(p))) return p;
   }
 }
 
@@ -195,6 +266,35 @@ AxisProblem random_problem_once(Rng& rng, ProblemFamily family) {
       const double span = std::fmin(1e4, l.max_velocity * rng.log_uniform(1e-3, 1e3));
       p.current.position = rng.uniform(-span, span);
       p.target.position = rng.uniform(-span, span);
+      break;
+    }
+    case ProblemFamily::Unholdable: {
+      // Approachable from rest, but doomed after arriving: a > 0 with v + a²/(2j) above
+      // v_max, or the mirror; from a start in the admissible set.
+      p.limits = random_limits(rng, rng.chance(0.3));
+      const AxisLimits& l = p.limits;
+      p.current = random_admissible_state(rng, l);
+      for (;;) {
+        State t = random_box_state(rng, l);
+        const double r = t.acceleration * t.acceleration / (2 * l.max_jerk);
+        const bool doomed = t.acceleration > 0 ? t.velocity + r > l.max_velocity : t.velocity - r < l.min_velocity;
+        const bool approachable = t.acceleration > 0 ? t.velocity - r >= l.min_velocity : t.velocity + r <= l.max_velocity;
+        if (doomed && approachable) {
+          p.target = t;
+          break;
+        }
+      }
+      if (rng.chance(0.2)) p.current.acceleration = 0;
+      p.current.position = rng.uniform(-4, 4);
+      p.target.position = rng.uniform(-4, 4);
+      if (p.limits.min_velocity == 0 && p.target.position < p.current.position) {
+        std::swap(p.target.position, p.current.position);
+      }
+      break;
+    }
+    case ProblemFamily::SomeStarts: {
+      double built = 0;
+      p = random_some_starts_problem(rng, built, rng.chance(0.3));
       break;
     }
     case ProblemFamily::LongDuration: {

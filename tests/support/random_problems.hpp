@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "softmotion/solver/solver.hpp"
 
@@ -45,6 +46,8 @@ enum class ProblemFamily {
   Edge,          // exact degeneracies: on the limits, zero or tiny displacement, ...
   WideLimits,    // limits spread over six orders of magnitude
   LongDuration,  // motions lasting up to 1e4 s
+  Unholdable,    // targets whose acceleration cannot return to zero within the limits after arriving
+  SomeStarts,    // targets only some starts reach, from a start built backwards from the target
 };
 const char* family_name(ProblemFamily f);
 
@@ -57,6 +60,26 @@ AxisProblem random_problem(Rng& rng, ProblemFamily family);
 /// The target can be arrived at from rest and held after arriving (the classic
 /// targets: every start reaches them, docs/math/reachability.md §2).
 bool target_approachable_and_holdable(const AxisProblem& p);
+
+/// A state uniform in the box of the limits (possibly doomed to leave them).
+State random_box_state(Rng& rng, const AxisLimits& l);
+
+/// A motion of `pieces` constant-jerk pieces run backwards from `target` with the
+/// acceleration keeping the sign `sign` (-1 or +1) and every limit held: the start
+/// it arrives at (position included) and its duration. Every motion to a target only
+/// some starts reach keeps that sign (docs/math/reachability.md §3), so the start is
+/// one that reaches the target, by this motion at least. False when the target's
+/// acceleration has the other sign or no piece fits.
+/// `motion`, when given, receives the pieces in time order as (duration, jerk).
+/// `interior`: every jerk strictly inside (-max_jerk, max_jerk), so that the motion is
+/// no extremal (its duration lies inside the problem's set, not on an edge of it).
+bool backward_start(Rng& rng, const AxisLimits& l, const State& target, int sign, int pieces, State& start,
+                    double& duration, std::vector<Phase>* motion = nullptr, bool interior = false);
+
+/// A SomeStarts problem with the duration of the motion it was built by (an upper
+/// bound on the time-optimal one).
+AxisProblem random_some_starts_problem(Rng& rng, double& built_duration, bool asymmetric,
+                                       std::vector<Phase>* motion = nullptr, bool interior = false);
 
 /// The problem as one CSV row of tests/regression/solver_cases.csv (%.17g).
 std::string csv_row(const AxisProblem& p);
