@@ -281,6 +281,16 @@ void settle_duration_set(DurationSet& ds) noexcept {
   ds.n_blocked = m;
 }
 
+void store_blocked(DurationSet& ds, Interval* blocked, int nb) noexcept {
+  if (nb > DurationSet::kMaxBlocked) {
+    ++stats().merged_blocked;
+    blocked[DurationSet::kMaxBlocked - 1].hi = blocked[nb - 1].hi;
+    nb = DurationSet::kMaxBlocked;
+  }
+  ds.n_blocked = nb;
+  for (int i = 0; i < nb; ++i) ds.blocked[i] = blocked[i];
+}
+
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept {
   profile.reset(pr.start);
   profile.append(pr.brake.t, pr.brake.jerk, pr.brake.n);

@@ -133,6 +133,11 @@ Result check_beyond_range(const Prepared& pr, Result r, const Profile& profile, 
 /// interval (t, t) and one ending 1e-9 before t_min).
 void settle_duration_set(DurationSet& ds) noexcept;
 
+/// Write `nb` blocked intervals (in order) into `ds`. Past DurationSet::kMaxBlocked
+/// (never seen, docs/math/duration_sets.md) the last ones merge into one, feasible
+/// gaps between them included, which keeps contains() conservative.
+void store_blocked(DurationSet& ds, Interval* blocked, int nb) noexcept;
+
 /// Profile = brake phases followed by the candidate's phases.
 void build_profile(const Prepared& pr, const Candidate& c, Profile& profile) noexcept;
 

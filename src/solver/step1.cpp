@@ -273,13 +273,7 @@ bool bounded_duration_set(const Prepared& pr, const CandidateList& list, Duratio
     open = a;
   }
   blocked[nb++] = Interval{open, inf};
-  if (nb > DurationSet::kMaxBlocked) {
-    ++stats().merged_blocked;
-    blocked[DurationSet::kMaxBlocked - 1].hi = blocked[nb - 1].hi;
-    nb = DurationSet::kMaxBlocked;
-  }
-  ds.n_blocked = nb;
-  for (int i = 0; i < nb; ++i) ds.blocked[i] = blocked[i];
+  store_blocked(ds, blocked, nb);
   return true;
 }
 
@@ -315,14 +309,7 @@ void fill_duration_set(const Prepared& pr, const CandidateList& list, DurationSe
       blocked[nb++] = Interval{last, inf};
     }
   }
-  if (nb > DurationSet::kMaxBlocked) {
-    // Never seen (docs/math/duration_sets.md); merging keeps contains() conservative.
-    ++stats().merged_blocked;
-    blocked[DurationSet::kMaxBlocked - 1].hi = blocked[nb - 1].hi;
-    nb = DurationSet::kMaxBlocked;
-  }
-  ds.n_blocked = nb;
-  for (int i = 0; i < nb; ++i) ds.blocked[i] = blocked[i];
+  store_blocked(ds, blocked, nb);
 }
 
 // The blocked stretch of the duration set that contains T (after the brake), with

@@ -319,13 +319,7 @@ void velocity_durations(const Problem1& q, const Tolerances& tol, double t_opt, 
       blocked[kCapacity - 1].hi = inf;
     }
   }
-  if (nb > DurationSet::kMaxBlocked) {
-    ++stats().merged_blocked;
-    blocked[DurationSet::kMaxBlocked - 1].hi = blocked[nb - 1].hi;
-    nb = DurationSet::kMaxBlocked;
-  }
-  ds.n_blocked = nb;
-  for (int i = 0; i < nb; ++i) ds.blocked[i] = blocked[i];
+  store_blocked(ds, blocked, nb);
 }
 
 }  // namespace detail
