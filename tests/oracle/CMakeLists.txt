@@ -21,3 +21,7 @@ target_link_libraries(test_time_optimality PRIVATE ${GLPK_LIBRARY})
 softmotion_add_test(test_velocity_durations LABEL property SOURCES lp_oracle.cpp test_velocity_durations.cpp)
 target_include_directories(test_velocity_durations SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})
 target_link_libraries(test_velocity_durations PRIVATE ${GLPK_LIBRARY})
+
+softmotion_add_test(test_reachability_oracle LABEL property SOURCES lp_oracle.cpp test_reachability_oracle.cpp)
+target_include_directories(test_reachability_oracle SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})
+target_link_libraries(test_reachability_oracle PRIVATE ${GLPK_LIBRARY})

@@ -55,13 +55,6 @@ struct Counts {
   long lp_solves = 0;
 };
 
-// Full precision, so that a printed failure replays exactly.
-std::string g17(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 std::string describe_durations(const DurationSet& d) {
   std::string s = "t_min " + g17(d.t_min) + ", blocked";
   if (d.n_blocked == 0) s += " none";

@@ -18,12 +18,6 @@
 namespace softmotion::testing {
 namespace {
 
-std::string g17(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 // The time-optimal answer is never longer than a valid motion known to exist (the
 // one the problem was built by), up to 1e-9 s per second of motion (at least 1e-9 s):
 // the resolution within which calculate() takes two durations as the same

@@ -64,34 +64,20 @@ void phase_sweep(int axes, long cases, std::uint64_t seed, bool norm) {
     Validation details;
     const Result r = calculate(in, t, &details);
     if (r == Result::ErrorPositionUnreachable) continue;
-    if (r != Result::Finished) {
-      // The straight line fell back to time synchronisation, which refused: with norm
-      // limits those apply per axis (norm / sqrt(n)), and the refused axis's problem
-      // under them must be invalid or unreachable from its start.
-      const bool per_axis_refusal = norm && details.axis >= 0 && [&] {
-        AxisProblem ap = detail::axis_problem(in, details.axis);
-        detail::apply_norm_per_axis(ap.limits, *in.norm_limits, axes);
-        Profile own;
-        return !validate(ap).ok() || solve_min_time(ap, own) != Result::Finished;
-      }();
-      if (!per_axis_refusal) {
-        ADD_FAILURE() << to_string(r) << ": " << describe(details) << dump(in);
-        ++failures;
-      }
-      continue;
-    }
-    if (t.synchronization() != Synchronization::Phase) {
+    if (r != Result::Finished || t.synchronization() != Synchronization::Phase) {
       // No straight line within every axis's limits: time synchronisation instead,
-      // reported. The line's own problem must then be one the 1-D solver refuses,
-      // or one that starts outside its admissible set (a brake in its answer).
+      // reported (or its refusal). The line's own problem must then be one the 1-D
+      // solver refuses, or one that starts outside its admissible set (a brake in
+      // its answer, which takes some axis past its limits), and the time
+      // synchronisation's answer must pass the independent checks of sync_check.hpp.
       ++fallbacks;
       detail::LineProblem<N> lp;
       Profile line;
       const bool line_refused = !detail::make_line<N>(in, lp) || !validate(lp.line).ok() ||
                                 solve_min_time(lp.line, line) != Result::Finished || line.brake_phase_count() > 0;
-      const ::testing::AssertionResult valid = all_axes_valid(in, t);
-      if (!line_refused || !valid) {
-        ADD_FAILURE() << (line_refused ? valid.message() : "collinear data not phase-synchronised") << dump(in);
+      const SyncVerdict v = check_sync_case(in, t, r, details);
+      if (!line_refused || v.kind == SyncVerdict::Failure) {
+        ADD_FAILURE() << (line_refused ? v.why : "collinear data not phase-synchronised") << dump(in);
         ++failures;
       }
       continue;

@@ -27,13 +27,14 @@ void set_axis(Input<N>& in, int i, const AxisProblem& p) {
   (*in.min_acceleration)[i] = p.limits.min_acceleration;
 }
 
-/// Independent axes: each a random one-axis problem of `family`; with probability
-/// `rest_share` an axis gets a zero target velocity and acceleration.
-template <int N>
-Input<N> random_input(Rng& rng, int axes, ProblemFamily family, double rest_share = 0.0) {
+/// Independent axes, axis i a random one-axis problem of the family `family_of()`
+/// draws for it; with probability `rest_share` an axis gets a zero target velocity
+/// and acceleration.
+template <int N, class FamilyOf>
+Input<N> random_axes(Rng& rng, int axes, FamilyOf family_of, double rest_share) {
   Input<N> in = make_input<N>(axes);
   for (int i = 0; i < axes; ++i) {
-    AxisProblem p = random_problem(rng, family);
+    AxisProblem p = random_problem(rng, family_of());
     if (rng.chance(rest_share)) {
       p.target.velocity = 0;
       p.target.acceleration = 0;
@@ -41,6 +42,31 @@ Input<N> random_input(Rng& rng, int axes, ProblemFamily family, double rest_shar
     set_axis(in, i, p);
   }
   return in;
+}
+
+/// Independent axes: each a random one-axis problem of `family`.
+template <int N>
+Input<N> random_input(Rng& rng, int axes, ProblemFamily family, double rest_share = 0.0) {
+  return random_axes<N>(rng, axes, [family] { return family; }, rest_share);
+}
+
+/// Independent axes each of its own family: mostly General, some Asymmetric and
+/// BrakeStart, and targets that cannot be held or (few: their durations are bounded,
+/// so they rarely share one with the other axes) that only some starts reach
+/// (Unholdable, SomeStarts: docs/math/reachability.md).
+template <int N>
+Input<N> random_mixed_input(Rng& rng, int axes, double rest_share = 0.0) {
+  return random_axes<N>(
+      rng, axes,
+      [&rng] {
+        const double u = rng.uniform(0, 1);
+        return u < 0.55   ? ProblemFamily::General
+               : u < 0.67 ? ProblemFamily::Asymmetric
+               : u < 0.80 ? ProblemFamily::BrakeStart
+               : u < 0.96 ? ProblemFamily::Unholdable
+                          : ProblemFamily::SomeStarts;
+      },
+      rest_share);
 }
 
 /// Collinear data: a random one-axis problem along a random unit direction u, with
@@ -54,7 +80,11 @@ Input<N> random_line_input(Rng& rng, int axes, Vector<N>& u) {
   if (u.norm() < 1e-3) u[0] = 1;
   u /= u.norm();
   // The line problem under unit-ish limits; each axis gets limits at least |u_i| times those.
-  AxisProblem s = random_problem(rng, ProblemFamily::General);
+  // Its target is sometimes one that cannot be held or that only some starts reach.
+  const double f = rng.uniform(0, 1);
+  AxisProblem s = random_problem(rng, f < 0.7   ? ProblemFamily::General
+                                      : f < 0.9 ? ProblemFamily::Unholdable
+                                                : ProblemFamily::SomeStarts);
   if (s.limits.min_velocity == 0) s.limits.min_velocity = -s.limits.max_velocity;
   for (int i = 0; i < axes; ++i) {
     AxisProblem p;
@@ -62,9 +92,14 @@ Input<N> random_line_input(Rng& rng, int axes, Vector<N>& u) {
     p.current = State{rng.uniform(-1, 1), ui * s.current.velocity, ui * s.current.acceleration};
     p.target = State{p.current.position + ui * (s.target.position - s.current.position), ui * s.target.velocity,
                      ui * s.target.acceleration};
+    // (Moving against u swaps the directional limits: u_i s' <= v_max_i needs
+    // v_max_i >= |u_i| |v_min| of the line when u_i < 0.)
     const double k = std::fabs(ui) * rng.uniform(1.0, 3.0) + 0.1;
-    p.limits = AxisLimits{s.limits.max_velocity * k, s.limits.min_velocity * k, s.limits.max_acceleration * k,
-                          s.limits.min_acceleration * k, s.limits.max_jerk * k};
+    const AxisLimits& l = s.limits;
+    p.limits = ui >= 0 ? AxisLimits{l.max_velocity * k, l.min_velocity * k, l.max_acceleration * k,
+                                    l.min_acceleration * k, l.max_jerk * k}
+                       : AxisLimits{-l.min_velocity * k, -l.max_velocity * k, -l.min_acceleration * k,
+                                    -l.max_acceleration * k, l.max_jerk * k};
     // Keep every axis's own target valid under its limits (the line's is).
     set_axis(in, i, p);
   }

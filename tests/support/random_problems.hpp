@@ -83,6 +83,8 @@ AxisProblem random_some_starts_problem(Rng& rng, double& built_duration, bool as
 
 /// The problem as one CSV row of tests/regression/solver_cases.csv (%.17g).
 std::string csv_row(const AxisProblem& p);
+/// `x` at full precision (%.17g), so that a printed input replays exactly.
+std::string g17(double x);
 /// A readable dump (%.17g) for failure messages.
 std::string describe_problem(const AxisProblem& p);
 

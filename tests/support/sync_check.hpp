@@ -129,14 +129,12 @@ template <int N>
   return ::testing::AssertionSuccess();
 }
 
-/// A random case of `mode`: independent axes of mixed families, sometimes a minimum
-/// duration, sometimes velocity-interface axes, optionally a discrete duration.
+/// A random case of `mode`: independent axes of mixed families (random_mixed_input,
+/// unholdable targets and targets only some starts reach included), sometimes a
+/// minimum duration, sometimes velocity-interface axes, optionally a discrete duration.
 template <int N>
 Input<N> random_sync_case(Rng& rng, int axes, Synchronization mode, bool discrete) {
-  const ProblemFamily fam = rng.chance(0.15)   ? ProblemFamily::Asymmetric
-                            : rng.chance(0.15) ? ProblemFamily::BrakeStart
-                                               : ProblemFamily::General;
-  Input<N> in = random_input<N>(rng, axes, fam, mode == Synchronization::TimeIfNecessary ? 0.5 : 0.1);
+  Input<N> in = random_mixed_input<N>(rng, axes, mode == Synchronization::TimeIfNecessary ? 0.5 : 0.1);
   in.synchronization = mode;
   if (rng.chance(0.2)) in.minimum_duration = rng.uniform(0, 15);
   if (rng.chance(0.2)) {
@@ -209,6 +207,24 @@ SyncVerdict check_sync_case(const Input<N>& in, const Trajectory<N>& t, Result r
   // that is not a straight line is the per-axis case.)
   const bool norm_per_axis = r == Result::Finished ? t.norm_limits_per_axis()
                                                    : in.synchronization == Synchronization::Phase && in.norm_limits;
+  if (r == Result::ErrorTargetUnreachable || r == Result::ErrorTargetOutsideLimits ||
+      r == Result::ErrorTargetUnholdable) {
+    // The axis it names cannot reach its target from its start on its own (under the
+    // norm limits per axis, when the calculation applied them): the one-axis solver
+    // refuses it alike (and tests/oracle checks its refusals against the LP).
+    if (details.axis < 0 || details.axis >= axes) return fail(std::string(to_string(r)) + " without an axis");
+    const AxisProblem ap = solved_problem(in, details.axis, norm_per_axis);
+    Profile own;
+    const Result r1 = in.interface_of(details.axis) == ControlInterface::Velocity
+                          ? solve_velocity(ap.current, ap.target.velocity, ap.target.acceleration, ap.limits, own)
+                          : solve_min_time(ap, own);
+    if (r1 != r) {
+      return fail(std::string(to_string(r)) + " on axis " + std::to_string(details.axis) + ", which alone answers " +
+                  to_string(r1));
+    }
+    v.kind = SyncVerdict::Unreachable;
+    return v;
+  }
   std::vector<DurationSet> sets;
   for (int i = 0; i < axes; ++i) sets.push_back(reference_set(in, i, norm_per_axis));
   if (r == Result::ErrorDurationInfeasible && in.synchronization == Synchronization::None) {

@@ -489,6 +489,15 @@ Result calculate_general(const Input<N>& in, Trajectory<N>& traj, Validation* de
     Profile& prof = Access::profile(traj, i);
     DurationSet& set = Access::set(traj, i);
     DurationSet* want = all_sets && !may_rest ? &set : nullptr;
+    if (!validated) {
+      // The norm limits, applied per axis, may refuse what the axis's own limits
+      // accept: named by that check (its field, axis and bound), not as a position.
+      const Validation va = validate(ap, i);
+      if (!va.ok()) {
+        if (details) *details = va;
+        return va.code;
+      }
+    }
     const Result r = solve_optimal(i, ap, prof, want);
     if (r != Result::Finished) return fail(r, Field::TargetPosition, i, ap.target.position);
     if (!want) set = DurationSet{prof.duration(), 0, {}};
