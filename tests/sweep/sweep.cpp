@@ -251,9 +251,9 @@ void print_counts(const std::string& label, std::uint64_t seed, int threads, con
 
 int sweep_one_axis(const std::string& family, long long cases, std::uint64_t seed, int threads, bool durations,
                    bool lane) {
-  const ProblemFamily all[] = {ProblemFamily::RestToRest, ProblemFamily::General,   ProblemFamily::Asymmetric,
-                               ProblemFamily::BrakeStart, ProblemFamily::Edge,      ProblemFamily::WideLimits,
-                               ProblemFamily::LongDuration};
+  const ProblemFamily all[] = {ProblemFamily::RestToRest,   ProblemFamily::General,    ProblemFamily::Asymmetric,
+                               ProblemFamily::BrakeStart,   ProblemFamily::Edge,       ProblemFamily::WideLimits,
+                               ProblemFamily::LongDuration, ProblemFamily::Unholdable, ProblemFamily::SomeStarts};
   bool failed = false, any = false;
   for (ProblemFamily f : all) {
     if (family != "all" && family != family_name(f)) continue;
