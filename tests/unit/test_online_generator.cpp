@@ -168,12 +168,29 @@ TEST(OnlineGeneratorTest, InvalidInputMidMotionIsRefusedWithoutCorruptingTheStat
   EXPECT_NEAR(out.time, before.time + 0.01, 1e-12);
 }
 
-TEST(OnlineGeneratorTest, ABadControlPeriodIsReported) {
-  OnlineGenerator<3> zero(0.0), nan(std::numeric_limits<double>::quiet_NaN());
+TEST(OnlineGeneratorTest, ControlPeriodsOutsideTheDocumentedRangeAreRefused) {
+  // docs/errors.md, ErrorInvalidControlPeriod: [tolerance::kMinControlPeriod, tolerance::kMaxDuration].
+  const double inf = std::numeric_limits<double>::infinity();
   Input<3> in = paper_input();
+  in.target_position << 0.1, 0.2, -0.3;
+  for (const double dt : {0.0, -0.0, -0.001, -inf, inf, std::numeric_limits<double>::quiet_NaN(),
+                          std::nextafter(tolerance::kMinControlPeriod, 0.0), 1e-300,
+                          std::nextafter(tolerance::kMaxDuration, inf), 2e6}) {
+    OnlineGenerator<3> gen(dt);
+    Output<3> out;
+    out.new_position.setConstant(7.0);
+    out.time = 3.0;
+    EXPECT_EQ(gen.update(in, out), Result::ErrorInvalidControlPeriod) << "period " << dt;
+    EXPECT_EQ(out.new_position[0], 7.0) << "period " << dt;
+    EXPECT_EQ(out.time, 3.0) << "period " << dt;
+  }
+  // Both ends of the range are accepted: a 1 GHz loop runs, a period of 1e6 s ends the motion at once.
+  OnlineGenerator<3> fastest(tolerance::kMinControlPeriod), slowest(tolerance::kMaxDuration);
   Output<3> out;
-  EXPECT_EQ(zero.update(in, out), Result::ErrorInvalidControlPeriod);
-  EXPECT_EQ(nan.update(in, out), Result::ErrorInvalidControlPeriod);
+  EXPECT_EQ(fastest.update(in, out), Result::Working);
+  EXPECT_EQ(out.time, tolerance::kMinControlPeriod);
+  EXPECT_EQ(slowest.update(in, out), Result::Finished);
+  EXPECT_EQ(out.time, tolerance::kMaxDuration);
 }
 
 TEST(OnlineGeneratorTest, AFedBackMeasuredStateTriggersAReplan) {

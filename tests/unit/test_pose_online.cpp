@@ -237,8 +237,10 @@ TEST(PoseOnlineTest, AnInvalidInputLeavesEverythingUnchanged) {
   ASSERT_EQ(gen.update(in, out), Result::Working);
   EXPECT_FALSE(out.new_calculation);
   EXPECT_NEAR(out.time, before.time + 0.01, 1e-12);
-  PoseOnlineGenerator broken(0.0);
-  EXPECT_EQ(broken.update(in, out), Result::ErrorInvalidControlPeriod);
+  for (const double dt : {0.0, 1e-300, 2e6}) {  // outside [1e-9 s, 1e6 s] (docs/errors.md)
+    PoseOnlineGenerator broken(dt);
+    EXPECT_EQ(broken.update(in, out), Result::ErrorInvalidControlPeriod) << dt;
+  }
 }
 
 }  // namespace

@@ -67,6 +67,13 @@ inline constexpr double kMaxDuration = 1e6;
 /// meaning (fuzzing).
 inline constexpr double kMinControlPeriod = 1e-9;
 
+/// True when `period` [s] lies in [kMinControlPeriod, kMaxDuration]: the control
+/// periods of discrete durations and of the online generators (docs/errors.md,
+/// ErrorInvalidControlPeriod). False for NaN, +inf, 0 and negative periods.
+[[nodiscard]] constexpr bool valid_control_period(double period) noexcept {
+  return period >= kMinControlPeriod && period <= kMaxDuration;
+}
+
 /// Largest allowed | |q| - 1 | of an input orientation quaternion. Inside it the
 /// quaternion is normalised (q/|q| is the same rotation as q, so this changes no
 /// orientation; it removes rounding, e.g. of float32 data); beyond it the input is

@@ -42,7 +42,8 @@ namespace softmotion {
 template <int N>
 class OnlineGenerator {
  public:
-  /// Fixed N. `control_period` [s] > 0 (checked by `update`).
+  /// Fixed N. `control_period` [s] in [1e-9, 1e6] (tolerance::valid_control_period,
+  /// checked by `update`).
   template <int M = N, std::enable_if_t<M != Dynamic, int> = 0>
   explicit OnlineGenerator(double control_period) noexcept : dt_(control_period) {
     zero_produced();
@@ -68,7 +69,7 @@ class OnlineGenerator {
   /// One control cycle. Returns Working, Finished, or an error code (input
   /// errors: see `validate`; ErrorInvalidControlPeriod for a bad period).
   [[nodiscard]] Result update(const Input<N>& input, Output<N>& output) noexcept {
-    if (!std::isfinite(dt_) || !(dt_ > 0)) return Result::ErrorInvalidControlPeriod;
+    if (!tolerance::valid_control_period(dt_)) return Result::ErrorInvalidControlPeriod;
     const bool replan = !has_trajectory_ || changed(input);
     output.calculation_duration_us = 0.0;
     if (replan) {

@@ -57,7 +57,7 @@ struct PoseOutput {
 /// returns the code and leaves the generator and `output` unchanged.
 class PoseOnlineGenerator {
  public:
-  /// `control_period` [s] > 0 (checked by `update`).
+  /// `control_period` [s] in [1e-9, 1e6] (tolerance::valid_control_period, checked by `update`).
   explicit PoseOnlineGenerator(double control_period) noexcept : inner_(control_period) {}
 
   /// The control period [s].
@@ -74,7 +74,7 @@ class PoseOnlineGenerator {
   /// ErrorInvalidControlPeriod for a bad period). `details` names the offending field.
   [[nodiscard]] Result update(const PoseInput& input, PoseOutput& output, Validation* details = nullptr) noexcept {
     const double dt = inner_.control_period();
-    if (!std::isfinite(dt) || !(dt > 0)) {
+    if (!tolerance::valid_control_period(dt)) {
       if (details) *details = Validation{Result::ErrorInvalidControlPeriod, Field::ControlPeriod, -1, dt, 0.0};
       return Result::ErrorInvalidControlPeriod;
     }

@@ -287,8 +287,7 @@ template <int N>
                       tolerance::kMaxDuration};
   }
   if (in.duration_discretization == DurationDiscretization::Discrete &&
-      (!std::isfinite(in.control_period) || !(in.control_period >= tolerance::kMinControlPeriod) ||
-       in.control_period > tolerance::kMaxDuration)) {
+      !tolerance::valid_control_period(in.control_period)) {
     return Validation{Result::ErrorInvalidControlPeriod, Field::ControlPeriod, -1, in.control_period, 0.0};
   }
   if (in.norm_limits) {
