@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "softmotion/softmotion.hpp"
 #include "support/random_inputs.hpp"
@@ -166,6 +167,67 @@ TEST(OnlineGeneratorTest, InvalidInputMidMotionIsRefusedWithoutCorruptingTheStat
   ASSERT_EQ(gen.update(in, out), Result::Working);
   EXPECT_FALSE(out.new_calculation);
   EXPECT_NEAR(out.time, before.time + 0.01, 1e-12);
+}
+
+// The bytes of an object, to tell that a refused update wrote nothing into it (not a
+// single field, padding included: the generator must not write at all).
+template <class T>
+std::vector<unsigned char> bytes_of(const T& x) {
+  const auto* b = reinterpret_cast<const unsigned char*>(&x);
+  return std::vector<unsigned char>(b, b + sizeof(T));
+}
+
+TEST(OnlineGeneratorTest, ARefusedUpdateLeavesEveryFieldOfTheOutputBitwiseUnchanged) {
+  Input<3> in = paper_input();
+  in.target_position << 0.2, 0.1, 0.0;
+  OnlineGenerator<3> gen(0.01);
+  Output<3> out;
+  for (int k = 0; k < 30; ++k) {
+    ASSERT_EQ(gen.update(in, out), Result::Working);
+    out.pass_to_input(in);
+  }
+  in.target_position[0] = -0.1;  // a re-planning cycle: calculation_duration_us > 0, new_calculation true
+  ASSERT_EQ(gen.update(in, out), Result::Working);
+  ASSERT_TRUE(out.new_calculation);
+  ASSERT_GT(out.calculation_duration_us, 0.0);
+  out.pass_to_input(in);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Refusal {
+    const char* what;
+    void (*spoil)(Input<3>&, double);
+    Result code;
+  };
+  const Refusal refusals[] = {
+      {"NaN target position", [](Input<3>& i, double x) { i.target_position[1] = x; }, Result::ErrorNotFinite},
+      {"NaN current velocity", [](Input<3>& i, double x) { i.current_velocity[2] = x; }, Result::ErrorNotFinite},
+      {"negative jerk limit", [](Input<3>& i, double) { i.max_jerk[0] = -1; }, Result::ErrorInvalidLimit},
+      {"target velocity beyond its limit", [](Input<3>& i, double) { i.target_velocity[0] = 1.0; },
+       Result::ErrorTargetOutsideLimits},
+  };
+  for (const Refusal& r : refusals) {
+    Input<3> bad = in;
+    r.spoil(bad, nan);
+    const Output<3> before = out;
+    const std::vector<unsigned char> raw = bytes_of(out);
+    ASSERT_EQ(gen.update(bad, out), r.code) << r.what;
+    EXPECT_TRUE(bytes_of(out) == raw) << r.what << ": the output was written";
+    // Field by field, for a readable failure.
+    EXPECT_TRUE(bytes_of(out.new_position) == bytes_of(before.new_position)) << r.what;
+    EXPECT_TRUE(bytes_of(out.new_velocity) == bytes_of(before.new_velocity)) << r.what;
+    EXPECT_TRUE(bytes_of(out.new_acceleration) == bytes_of(before.new_acceleration)) << r.what;
+    EXPECT_TRUE(bytes_of(out.new_jerk) == bytes_of(before.new_jerk)) << r.what;
+    EXPECT_TRUE(bytes_of(out.time) == bytes_of(before.time)) << r.what;
+    EXPECT_EQ(out.new_calculation, before.new_calculation) << r.what;
+    EXPECT_TRUE(bytes_of(out.calculation_duration_us) == bytes_of(before.calculation_duration_us))
+        << r.what << ": " << out.calculation_duration_us << " instead of " << before.calculation_duration_us;
+    EXPECT_EQ(out.trajectory.duration(), before.trajectory.duration()) << r.what;
+  }
+  // The generator was not changed either: the valid input continues without a re-plan.
+  const double time = out.time;
+  ASSERT_EQ(gen.update(in, out), Result::Working);
+  EXPECT_FALSE(out.new_calculation);
+  EXPECT_EQ(out.calculation_duration_us, 0.0);
+  EXPECT_NEAR(out.time, time + 0.01, 1e-12);
 }
 
 TEST(OnlineGeneratorTest, ControlPeriodsOutsideTheDocumentedRangeAreRefused) {

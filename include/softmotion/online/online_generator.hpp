@@ -71,7 +71,8 @@ class OnlineGenerator {
   [[nodiscard]] Result update(const Input<N>& input, Output<N>& output) noexcept {
     if (!tolerance::valid_control_period(dt_)) return Result::ErrorInvalidControlPeriod;
     const bool replan = !has_trajectory_ || changed(input);
-    output.calculation_duration_us = 0.0;
+    // `output` is written only once the cycle cannot fail any more: a refused input
+    // leaves it as it was (docs/online.md).
     if (replan) {
       // Plan into the spare buffer: a failed calculation leaves the trajectory
       // being followed untouched.
@@ -87,6 +88,8 @@ class OnlineGenerator {
       has_trajectory_ = true;
       output.calculation_duration_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
       output.trajectory = buffers_[current_];
+    } else {
+      output.calculation_duration_us = 0.0;
     }
     output.new_calculation = replan;
     time_ += dt_;
