@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "softmotion/softmotion.hpp"
+#include "support/online_checks.hpp"
 #include "support/random_inputs.hpp"
 
 namespace softmotion::testing {
@@ -106,7 +108,8 @@ void random_changes(int axes, long runs, std::uint64_t seed, bool change_limits,
           // The exact target state, continued at the target velocity and acceleration
           // since the axis's own end (no drift from re-integration).
           for (int i = 0; i < axes; ++i) {
-            const double d = out.time - out.trajectory.profile(i).duration();
+            const double d =
+                out.time - std::fmin(out.trajectory.profile(i).duration(), out.trajectory.duration());
             const double vf = in.target_velocity[i], af = in.target_acceleration[i];
             if (interface == ControlInterface::Position) {
               EXPECT_NEAR(out.new_position[i], in.target_position[i] + d * (vf + 0.5 * af * d), 1e-15)
@@ -158,6 +161,59 @@ TEST(OnlineProperty, SixAxesVelocityCommands) {
 }
 TEST(OnlineProperty, SixAxesVelocityCommandsWithChangingLimits) {
   random_changes<6>(6, scaled_cases(200), test_seed() + 804, true, ControlInterface::Velocity);
+}
+
+// Discrete durations (a multiple of the generator's period), jerk limits up to the
+// supported 1e9, targets at rest: update() answers Finished at exactly the cycle at
+// which the output reaches the target within the end tolerances, not a cycle early
+// (an axis's phases summing to an ulp more than the trajectory's duration) nor late
+// (the generator's time a few ulps short of the duration).
+void discrete_durations_finish_at_the_target(long runs, std::uint64_t seed) {
+  Rng rng(seed);
+  std::printf("[ discrete durations ] seed %llu, %ld runs\n", static_cast<unsigned long long>(seed), runs);
+  long failures = 0, cycles = 0;
+  for (long run = 0; run < runs && failures < 5; ++run) {
+    Input<3> in = random_input<3>(rng, 3, ProblemFamily::General, 1.0);
+    for (int i = 0; i < 3; ++i) {
+      in.max_jerk[i] = rng.log_uniform(1.0, 1e9);
+      if (rng.chance(0.3)) in.current_acceleration[i] = 0;
+      in.current_acceleration[i] = std::fmin(in.current_acceleration[i], in.max_acceleration[i]);
+    }
+    const double periods[] = {0.01, 0.001, 0.004, 1.0 / 3000};
+    in.control_period = periods[rng.integer(0, 3)];
+    in.duration_discretization = DurationDiscretization::Discrete;
+    in.synchronization = rng.chance(0.5) ? Synchronization::Time : Synchronization::Phase;
+    OnlineGenerator<3> gen(in.control_period);
+    Output<3> out;
+    const Input<3> start = in;
+    for (int k = 1; k <= 1000000; ++k) {
+      const Result r = gen.update(in, out);
+      ++cycles;
+      if (r != Result::Working && r != Result::Finished) {
+        ADD_FAILURE() << "run " << run << ": " << to_string(r) << " (" << describe(validate(in)) << ")";
+        ++failures;
+        break;
+      }
+      if ((r == Result::Finished) != at_target(in, out)) {
+        std::string axes;
+        for (int i = 0; i < 3; ++i) axes += "\n  axis " + std::to_string(i) + " " + csv_row(detail::axis_problem(start, i));
+        ADD_FAILURE() << "run " << run << " cycle " << k << ": " << to_string(r) << " at t = " << g17(out.time)
+                      << " of " << g17(out.trajectory.duration()) << " s, the output "
+                      << (r == Result::Finished ? "off" : "at") << " the target; period " << g17(in.control_period)
+                      << ", sync " << static_cast<int>(in.synchronization) << axes;
+        ++failures;
+        break;
+      }
+      out.pass_to_input(in);
+      if (r == Result::Finished) break;
+    }
+  }
+  std::printf("[ discrete durations ] %ld cycles\n", cycles);
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(OnlineProperty, DiscreteDurationsFinishExactlyWhenTheTargetIsReached) {
+  discrete_durations_finish_at_the_target(scaled_cases(300), test_seed() + 805);
 }
 
 }  // namespace

@@ -62,5 +62,7 @@ bool target_approachable_and_holdable(const AxisProblem& p);
 std::string csv_row(const AxisProblem& p);
 /// A readable dump (%.17g) for failure messages.
 std::string describe_problem(const AxisProblem& p);
+/// One number at full precision (%.17g), for failure messages.
+std::string g17(double x);
 
 }  // namespace softmotion::testing

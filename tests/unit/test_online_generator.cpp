@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "softmotion/softmotion.hpp"
+#include "support/online_checks.hpp"
 #include "support/random_inputs.hpp"
 #include "support/reference.hpp"
 
@@ -59,6 +60,77 @@ TEST(OnlineGeneratorTest, AfterFinishedTheOutputStaysExactlyAtTheTarget) {
     EXPECT_EQ(out.new_position, in.target_position);
     EXPECT_TRUE(out.new_velocity.isZero(0));
     EXPECT_TRUE(out.new_acceleration.isZero(0));
+  }
+}
+
+TEST(OnlineGeneratorTest, DiscreteDurationsWithAHighJerkFinishExactlyAtTheTarget) {
+  // The trajectory lasts 1.0050000000000001 s (a multiple of the period) while the
+  // axis's phases sum to 1.0050000000000003 s: the cycle at the trajectory's end must
+  // give the target, not the profile two ulps before its end (a 1.45e-7 off the target).
+  Input<1> in;
+  in.current_position << 0.0;
+  in.current_velocity << 1.1870671280109453;
+  in.current_acceleration << 0.0;
+  in.target_position << 1.548373057304214;
+  in.target_velocity << 0.0;
+  in.target_acceleration << 0.0;
+  in.max_velocity << 3.870377291454453;
+  in.max_acceleration << 4.109240869997163;
+  in.max_jerk << 1e9;
+  in.duration_discretization = DurationDiscretization::Discrete;
+  in.control_period = 0.001;
+  OnlineGenerator<1> gen(0.001);
+  Output<1> out;
+  int finished = -1;
+  for (int k = 1; k <= 1100 && finished < 0; ++k) {
+    const Result r = gen.update(in, out);
+    ASSERT_TRUE(r == Result::Working || r == Result::Finished) << to_string(r);
+    const bool reached = testing::at_target(in, out);
+    ASSERT_EQ(r == Result::Finished, reached)
+        << "cycle " << k << ": " << to_string(r) << " at t = " << testing::g17(out.time) << " of "
+        << testing::g17(out.trajectory.duration()) << " s, p " << testing::g17(out.new_position[0]) << " v "
+        << testing::g17(out.new_velocity[0]) << " a " << testing::g17(out.new_acceleration[0]);
+    if (r == Result::Finished) finished = k;
+    out.pass_to_input(in);
+  }
+  ASSERT_EQ(finished, 1005);
+  EXPECT_EQ(out.new_position[0], in.target_position[0]);
+  EXPECT_EQ(out.new_velocity[0], 0.0);
+  EXPECT_EQ(out.new_acceleration[0], 0.0);
+}
+
+TEST(OnlineGeneratorTest, UnsynchronisedAxesEachEndAtTheirOwnTarget) {
+  // With None the axes end at different times; each continues from its own target
+  // (at rest here) while the others still move, and Finished comes with the slowest.
+  for (const DurationDiscretization d : {DurationDiscretization::Continuous, DurationDiscretization::Discrete}) {
+    Input<3> in = paper_input();
+    in.synchronization = Synchronization::None;
+    in.duration_discretization = d;
+    in.control_period = 0.001;
+    in.target_position << 0.3, -0.05, 0.01;
+    in.max_jerk << 0.9, 1e9, 50.0;
+    Trajectory<3> offline;
+    ASSERT_EQ(calculate(in, offline), Result::Finished);
+    OnlineGenerator<3> gen(0.001);
+    Output<3> out;
+    Result r = Result::Working;
+    int cycles = 0;
+    while (r == Result::Working && cycles < 100000) {
+      r = gen.update(in, out);
+      ++cycles;
+      for (int i = 0; i < 3; ++i) {
+        if (out.time < offline.profile(i).duration()) continue;
+        ASSERT_EQ(out.new_position[i], in.target_position[i]) << "axis " << i << " at t = " << out.time;
+        ASSERT_EQ(out.new_velocity[i], 0.0) << "axis " << i << " at t = " << out.time;
+        ASSERT_EQ(out.new_acceleration[i], 0.0) << "axis " << i << " at t = " << out.time;
+      }
+      EXPECT_EQ(r == Result::Finished, out.time >= offline.duration()) << "t = " << out.time;
+      out.pass_to_input(in);
+    }
+    ASSERT_EQ(r, Result::Finished);
+    EXPECT_TRUE(testing::at_target(in, out));
+    EXPECT_LT(offline.profile(2).duration() + 0.1, offline.profile(1).duration());  // three different ends
+    EXPECT_LT(offline.profile(1).duration() + 0.1, offline.profile(0).duration());
   }
 }
 

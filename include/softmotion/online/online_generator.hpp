@@ -83,7 +83,7 @@ class OnlineGenerator {
       if (r != Result::Finished) return r;
       current_ = spare;
       last_ = input;
-      time_ = 0.0;
+      cycles_ = 0;
       for (int& h : hints_) h = 0;
       has_trajectory_ = true;
       output.calculation_duration_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
@@ -92,7 +92,12 @@ class OnlineGenerator {
       output.calculation_duration_us = 0.0;
     }
     output.new_calculation = replan;
-    time_ += dt_;
+    // The time as a count of periods, not a running sum: k dt is exactly the duration
+    // of a discrete-duration trajectory (a multiple k dt of the period), which a sum of
+    // k periods misses by a few ulps either way (ten periods of 0.01 s sum to
+    // 0.09999999999999999 s) and then ends a cycle late.
+    ++cycles_;
+    time_ = static_cast<double>(cycles_) * dt_;
     output.time = time_;
     sample(output);
     produced_position_ = output.new_position;
@@ -153,7 +158,12 @@ class OnlineGenerator {
     const Trajectory<N>& t = buffers_[current_];
     for (int i = 0; i < in.axes(); ++i) {
       const Profile& p = t.profile(i);
-      if (time_ < p.duration()) {
+      // An axis is at its end once its profile is, or once the trajectory is (update
+      // then answers Finished): a synchronised profile's phases may sum to an ulp or
+      // two more than the trajectory's duration (1.0050000000000003 s against
+      // 1.0050000000000001 s), and the last sample would stop short of the target.
+      const double end = p.duration() < t.duration() ? p.duration() : t.duration();
+      if (time_ < end) {
         const Sample s = p.at_time(time_, hints_[static_cast<std::size_t>(i)]);
         out.new_position[i] = s.position;
         out.new_velocity[i] = s.velocity;
@@ -161,7 +171,7 @@ class OnlineGenerator {
         out.new_jerk[i] = s.jerk;
         continue;
       }
-      const double dt = time_ - p.duration();
+      const double dt = time_ - end;
       const double pf =
           in.interface_of(i) == ControlInterface::Velocity ? p.end_state().position : in.target_position[i];
       const double vf = in.target_velocity[i], af = in.target_acceleration[i];
@@ -188,7 +198,8 @@ class OnlineGenerator {
   Trajectory<N> buffers_[2]{};      // the trajectory being followed and a spare for re-planning
   int current_ = 0;
   bool has_trajectory_ = false;
-  double time_ = 0.0;
+  double time_ = 0.0;               // cycles_ periods into the trajectory
+  long long cycles_ = 0;            // periods since the last calculation
   Vector<N> produced_position_, produced_velocity_, produced_acceleration_;
   mutable AxisArray<int, N> hints_{};  // phase of each axis at the last sample (times only grow)
 };
