@@ -12,6 +12,7 @@ add_library(softmotion
   solver/lone_axis.cpp
   solver/prepared.cpp
   solver/rest_to_rest.cpp
+  solver/settle.cpp
   solver/slow_cruise.cpp
   solver/step1.cpp
   solver/step2.cpp

@@ -52,6 +52,26 @@ struct AxisProblem {
          v >= limits.min_velocity - tv && settled <= limits.max_velocity + tv && settled >= limits.min_velocity - tv;
 }
 
+/// The motion that follows a trajectory's end within `limits` (docs/online.md "After
+/// the end"): `profile` starts at `end` and brings its acceleration to exactly zero at
+/// the jerk limit; past its duration Profile::at_time continues at that velocity.
+///   * a = 0 (and inside the limits): no phase, the velocity stays constant.
+///   * A holdable `end` (`holdable`): one ramp of |a| / max_jerk, after which the
+///     velocity is v + a|a|/(2 max_jerk), within the velocity limits.
+///   * Otherwise (a > 0 and v + a²/(2 max_jerk) > max_velocity, or the mirror): the
+///     brake into the admissible set that ends on that velocity limit with a = 0
+///     (docs/math/brake.md, the corner variant; marked as brake phases). The velocity
+///     first peaks at v + a²/(2 max_jerk): beyond the limit by the least any
+///     jerk-limited motion from `end` can be, then returns to it.
+///   * A state outside the limits is braked into them first, in the same way.
+/// At most 5 phases, |jerk| = max_jerk, the acceleration within its limits once inside.
+/// Returns Finished; ErrorNotFinite / ErrorOutOfRange for a value of `end` that is not
+/// finite or beyond tolerance::kMaxMagnitude and the code of `validate(limits)`, both
+/// leaving `profile` unchanged; ErrorNoSolution when no brake reaches the admissible
+/// set (not observed), with the ramp of the acceleration to zero alone written.
+[[nodiscard]] SOFTMOTION_API Result settle_acceleration(const State& end, const AxisLimits& limits,
+                                                        Profile& profile) noexcept;
+
 /// Check `problem`; `axis` is copied into the report (use -1 for a lone axis).
 /// Never allocates.
 [[nodiscard]] SOFTMOTION_API Validation validate(const AxisProblem& problem, int axis = -1) noexcept;
