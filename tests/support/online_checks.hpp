@@ -29,4 +29,24 @@ bool at_target(const Input<N>& in, const Output<N>& out) {
   return true;
 }
 
+/// When axis `i` of `traj` is at its end: its profile's end, or the trajectory's if
+/// that comes first (by an ulp or two, docs/online.md "After the end").
+template <int N>
+double end_time(const Trajectory<N>& traj, int i) {
+  return std::fmin(traj.profile(i).duration(), traj.duration());
+}
+
+/// The motion after the end that docs/online.md "After the end" promises, for axis
+/// `i` of `traj` planned from `in`: settle_acceleration from the exact target state
+/// (a velocity-controlled axis: its target velocity and acceleration at the
+/// profile's end position) under the axis's limits. Returns its answer.
+template <int N>
+Result after_the_end(const Input<N>& in, const Trajectory<N>& traj, int i, Profile& settle) {
+  const AxisProblem ap = detail::axis_problem(in, i);
+  const bool free = in.interface_of(i) == ControlInterface::Velocity;
+  const State end{free ? traj.profile(i).end_state().position : ap.target.position, ap.target.velocity,
+                  ap.target.acceleration};
+  return settle_acceleration(end, ap.limits, settle);
+}
+
 }  // namespace softmotion::testing

@@ -75,6 +75,23 @@ State random_target_state(Rng& rng, const AxisLimits& l) {
   }
 }
 
+State random_moving_target(Rng& rng, const AxisLimits& l, bool hold) {
+  for (;;) {
+    const bool up = rng.chance(0.5);
+    const double a = up ? rng.uniform(0.05, 1.0) * l.max_acceleration : rng.uniform(0.05, 1.0) * l.min_acceleration;
+    const double r = a * a / (2 * l.max_jerk);
+    // Arrivable: v - r >= v_min for a > 0, v + r <= v_max for a < 0.
+    const double lo = up ? l.min_velocity + r : l.min_velocity, hi = up ? l.max_velocity : l.max_velocity - r;
+    if (!(lo < hi)) continue;
+    const double v = rng.uniform(lo, hi);
+    const double settled = v + (up ? r : -r);
+    const double margin = 1e-9 * (l.max_velocity - l.min_velocity);  // clear of the border either way
+    const bool holds = settled <= l.max_velocity - margin && settled >= l.min_velocity + margin;
+    const bool crosses = settled > l.max_velocity + margin || settled < l.min_velocity - margin;
+    if (hold ? holds : crosses) return State{0.0, v, a};
+  }
+}
+
 namespace {
 
 // Snap some values onto the exact degeneracies the closed forms must survive.

@@ -53,6 +53,10 @@ AxisLimits random_limits(Rng& rng, bool asymmetric, double lo = 0.5, double hi =
 State random_admissible_state(Rng& rng, const AxisLimits& l);
 /// A valid target (v, a): reachable from inside the limits and holdable after it.
 State random_target_state(Rng& rng, const AxisLimits& l);
+/// A target (v, a) with a != 0, arrivable from rest (the velocity just before it
+/// stays inside the limits): holdable when `hold`, otherwise one whose velocity
+/// would cross the limit it accelerates towards (v + a|a|/(2j) beyond it).
+State random_moving_target(Rng& rng, const AxisLimits& l, bool hold);
 AxisProblem random_problem(Rng& rng, ProblemFamily family);
 /// The target can be arrived at from rest and held after arriving (the classic
 /// targets: every start reaches them, docs/math/reachability.md §2).

@@ -98,6 +98,35 @@ TEST(AllocationTest, DynamicTrajectoryAllocatesOnlyWhenResized) {
   EXPECT_EQ(t.axes(), 7);
 }
 
+TEST(AllocationTest, OnlineUpdatesAllocateNothingAfterTheEndEither) {
+  // Moving targets, holdable or not: the motion after the end (settle_acceleration,
+  // docs/online.md "After the end") is computed and followed without allocating.
+  Rng rng(test_seed() + 711);
+  std::vector<Input<3>> inputs;
+  for (int k = 0; k < 100; ++k) {
+    Input<3> in = random_input<3>(rng, 3, ProblemFamily::General);
+    for (int i = 0; i < 3; ++i) {
+      const State t = random_moving_target(rng, detail::axis_problem(in, i).limits, rng.chance(0.5));
+      in.target_velocity[i] = t.velocity;
+      in.target_acceleration[i] = t.acceleration;
+    }
+    in.synchronization = k % 2 ? Synchronization::None : Synchronization::Time;
+    inputs.push_back(in);
+  }
+  OnlineGenerator<3> gen(0.01);
+  Output<3> out;
+  long finished = 0;
+  Counting c;
+  for (Input<3> in : inputs) {
+    for (int s = 0; s < 3000; ++s) {
+      finished += gen.update(in, out) == Result::Finished;
+      out.pass_to_input(in);
+    }
+  }
+  EXPECT_EQ(c.count(), 0);
+  EXPECT_GT(finished, 100000);
+}
+
 TEST(AllocationTest, PosePlanningAndOnlinePoseUpdatesAllocateNothing) {
   Rng rng(test_seed() + 720);
   std::vector<PoseInput> inputs;

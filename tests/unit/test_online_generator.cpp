@@ -63,6 +63,63 @@ TEST(OnlineGeneratorTest, AfterFinishedTheOutputStaysExactlyAtTheTarget) {
   }
 }
 
+// Runs one axis of the paper's limits to the target (v, a) at position 0.3, then
+// `after` seconds past Finished; returns the velocities of every cycle past it and
+// checks that it stays Finished, continuous and within the jerk and acceleration limits.
+std::vector<double> velocities_after_the_end(double v, double a, double after, bool& holdable_end) {
+  Input<1> in;
+  in.max_velocity << 0.15;
+  in.max_acceleration << 0.3;
+  in.max_jerk << 0.9;
+  in.target_position << 0.3;
+  in.target_velocity << v;
+  in.target_acceleration << a;
+  OnlineGenerator<1> gen(0.001);
+  Output<1> out;
+  while (gen.update(in, out) == Result::Working) out.pass_to_input(in);
+  holdable_end = out.trajectory.end_state_holdable(0);
+  std::vector<double> velocities;
+  double a_before = out.new_acceleration[0];
+  for (int k = 0; k < static_cast<int>(after / 0.001); ++k) {
+    out.pass_to_input(in);
+    EXPECT_EQ(gen.update(in, out), Result::Finished) << k;
+    EXPECT_LE(std::fabs(out.new_jerk[0]), 0.9) << k;
+    EXPECT_LE(std::fabs(out.new_acceleration[0] - a_before), 0.9 * 0.001 * (1 + 1e-12)) << k;
+    EXPECT_LE(std::fabs(out.new_acceleration[0]), 0.3 + 1e-12) << k;
+    a_before = out.new_acceleration[0];
+    velocities.push_back(out.new_velocity[0]);
+  }
+  EXPECT_EQ(out.new_acceleration[0], 0.0);
+  return velocities;
+}
+
+TEST(OnlineGeneratorTest, AfterTheEndAHoldableTargetRampsItsAccelerationToZero) {
+  // v + a²/(2j) = 0.05 + 0.04/1.8 ≈ 0.0722 < 0.15: a ramp of 0.2/0.9 s at -j, then
+  // that velocity for good.
+  bool holdable_end = false;
+  const std::vector<double> v = velocities_after_the_end(0.05, 0.2, 2.0, holdable_end);
+  EXPECT_TRUE(holdable_end);
+  for (double x : v) EXPECT_LE(x, 0.05 + 0.04 / 1.8 + 1e-15);
+  EXPECT_NEAR(v.back(), 0.05 + 0.04 / 1.8, 1e-15);
+  EXPECT_EQ(v.back(), v[v.size() - 1000]);  // constant after the ramp
+}
+
+TEST(OnlineGeneratorTest, AfterTheEndAnUnholdableTargetBrakesOntoTheVelocityLimit) {
+  // v + a²/(2j) = 0.14 + 0.04/1.8 ≈ 0.1622 > 0.15: the velocity peaks there (the least
+  // excess any jerk-limited motion can have), then comes back to 0.15 at a = 0 after
+  // 0.2/0.9 + 2 sqrt(0.9 (0.1622 - 0.15))/0.9 ≈ 0.455 s, and keeps it.
+  bool holdable_end = true;
+  const std::vector<double> v = velocities_after_the_end(0.14, 0.2, 2.0, holdable_end);
+  EXPECT_FALSE(holdable_end);
+  const double peak = 0.14 + 0.04 / 1.8;
+  double highest = 0;
+  for (double x : v) highest = std::fmax(highest, x);
+  EXPECT_LE(highest, peak + 1e-15);
+  EXPECT_GT(highest, peak - 1e-6);
+  for (std::size_t k = 460; k < v.size(); ++k) ASSERT_NEAR(v[k], 0.15, 1e-15) << k;
+  EXPECT_EQ(v.back(), v[500]);
+}
+
 TEST(OnlineGeneratorTest, DiscreteDurationsWithAHighJerkFinishExactlyAtTheTarget) {
   // The trajectory lasts 1.0050000000000001 s (a multiple of the period) while the
   // axis's phases sum to 1.0050000000000003 s: the cycle at the trajectory's end must

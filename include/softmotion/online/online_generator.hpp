@@ -1,5 +1,5 @@
 // softmotion — the online loop: re-planning every control cycle when the input
-// changes (ALGORITHM.md §12, paper §IV-B "on-line trajectory planning").
+// changes (docs/online.md, paper §IV-B "on-line trajectory planning").
 #pragma once
 
 #include <chrono>
@@ -31,10 +31,19 @@ namespace softmotion {
 /// command changes. Limits lowered below the current state brake into the new
 /// limits (the solver's brake pre-profile; docs/online.md).
 ///
-/// After the end (`Finished`) the output is the exact target state, continued at
-/// the target velocity and acceleration: standing still when those are zero,
-/// with no drift from re-integration. A nonzero target acceleration cannot be held
-/// within the velocity limits: give a new target before it would cross them.
+/// After the end (docs/online.md "After the end") `update` keeps answering
+/// `Finished`, and each axis, from the moment its own profile ends, continues from
+/// its exact target state (a velocity-controlled axis: its target velocity and
+/// acceleration at the profile's end position) with the jerk-limited motion of
+/// `settle_acceleration`, computed once: an axis ending at a = 0 keeps its velocity
+/// (standing still at a target at rest); a holdable end state ramps its acceleration
+/// to zero at the jerk limit and then keeps the velocity reached, within the limits;
+/// an end state that is not holdable (Trajectory::end_state_holdable) brakes onto the
+/// velocity limit it would cross and keeps that, after peaking beyond it by
+/// v + a²/(2 max_jerk) - max_velocity, the least a jerk-limited motion can. The
+/// continuation is evaluated in closed form from the target state: no drift from
+/// re-integration. It keeps each axis's own limits, not norm limits or a
+/// phase-synchronised straight line.
 ///
 /// Real time: `update` is `noexcept`; for a fixed N it allocates nothing
 /// (Dynamic allocates only in the constructors). On an input error it returns the
@@ -54,6 +63,8 @@ class OnlineGenerator {
       : dt_(control_period), last_(axes), buffers_{Trajectory<N>(axes), Trajectory<N>(axes)} {
     for (Vector<N>* v : {&produced_position_, &produced_velocity_, &produced_acceleration_}) v->resize(axes);
     hints_.assign(static_cast<std::size_t>(axes), 0);
+    after_.resize(static_cast<std::size_t>(axes));
+    after_ready_.assign(static_cast<std::size_t>(axes), 0);
     zero_produced();
   }
 
@@ -85,6 +96,7 @@ class OnlineGenerator {
       last_ = input;
       cycles_ = 0;
       for (int& h : hints_) h = 0;
+      for (unsigned char& ready : after_ready_) ready = 0;
       has_trajectory_ = true;
       output.calculation_duration_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
       output.trajectory = buffers_[current_];
@@ -151,35 +163,43 @@ class OnlineGenerator {
     return false;
   }
 
-  // Inside an axis's profile: the profile. Past its end: the exact target state
-  // continued at the target velocity and acceleration (no re-integration drift).
-  void sample(Output<N>& out) const noexcept {
-    const Input<N>& in = last_;
+  // Inside an axis's profile: the profile. From its end on: the motion after the end
+  // (after_end), from the exact target state.
+  void sample(Output<N>& out) noexcept {
     const Trajectory<N>& t = buffers_[current_];
-    for (int i = 0; i < in.axes(); ++i) {
+    for (int i = 0; i < last_.axes(); ++i) {
       const Profile& p = t.profile(i);
       // An axis is at its end once its profile is, or once the trajectory is (update
       // then answers Finished): a synchronised profile's phases may sum to an ulp or
       // two more than the trajectory's duration (1.0050000000000003 s against
       // 1.0050000000000001 s), and the last sample would stop short of the target.
       const double end = p.duration() < t.duration() ? p.duration() : t.duration();
-      if (time_ < end) {
-        const Sample s = p.at_time(time_, hints_[static_cast<std::size_t>(i)]);
-        out.new_position[i] = s.position;
-        out.new_velocity[i] = s.velocity;
-        out.new_acceleration[i] = s.acceleration;
-        out.new_jerk[i] = s.jerk;
-        continue;
-      }
-      const double dt = time_ - end;
-      const double pf =
-          in.interface_of(i) == ControlInterface::Velocity ? p.end_state().position : in.target_position[i];
-      const double vf = in.target_velocity[i], af = in.target_acceleration[i];
-      out.new_position[i] = pf + dt * (vf + 0.5 * af * dt);
-      out.new_velocity[i] = vf + af * dt;
-      out.new_acceleration[i] = af;
-      out.new_jerk[i] = 0.0;
+      const Sample s = time_ < end ? p.at_time(time_, hints_[static_cast<std::size_t>(i)])
+                                   : after_end(i).at_time(time_ - end);
+      out.new_position[i] = s.position;
+      out.new_velocity[i] = s.velocity;
+      out.new_acceleration[i] = s.acceleration;
+      out.new_jerk[i] = s.jerk;
     }
+  }
+
+  // The motion of axis i after its end: settle_acceleration from the exact target
+  // state under the axis's limits, computed the first time it is needed after a
+  // calculation (once, not every cycle; not at all for a target changed before it
+  // is reached). The input was validated, so the answer is Finished; on the
+  // unobserved ErrorNoSolution the profile holds the plain ramp to a = 0.
+  const Profile& after_end(int i) noexcept {
+    const std::size_t k = static_cast<std::size_t>(i);
+    if (!after_ready_[k]) {
+      const AxisProblem ap = detail::axis_problem(last_, i);
+      State end = ap.target;
+      if (last_.interface_of(i) == ControlInterface::Velocity) {
+        end.position = buffers_[current_].profile(i).end_state().position;  // the position is free
+      }
+      (void)settle_acceleration(end, ap.limits, after_[k]);
+      after_ready_[k] = 1;
+    }
+    return after_[k];
   }
 
   static bool same(const Vector<N>& x, const Vector<N>& y) noexcept {
@@ -201,7 +221,9 @@ class OnlineGenerator {
   double time_ = 0.0;               // cycles_ periods into the trajectory
   long long cycles_ = 0;            // periods since the last calculation
   Vector<N> produced_position_, produced_velocity_, produced_acceleration_;
-  mutable AxisArray<int, N> hints_{};  // phase of each axis at the last sample (times only grow)
+  AxisArray<int, N> hints_{};       // phase of each axis at the last sample (times only grow)
+  AxisArray<Profile, N> after_{};   // each axis's motion after its end (after_end) ...
+  AxisArray<unsigned char, N> after_ready_{};  // ... once computed for the trajectory followed
 };
 
 }  // namespace softmotion

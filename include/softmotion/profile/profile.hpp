@@ -136,8 +136,13 @@ class Profile {
   [[nodiscard]] constexpr const State& end_state() const noexcept { return s_[n_]; }
 
   /// Sample at time `t` [s]. Before 0 the start state is returned (with the jerk
-  /// of the first phase); after `duration()` the end state continues with zero
-  /// jerk, i.e. constant acceleration (ALGORITHM.md §9 "no synchronisation").
+  /// of the first phase). After `duration()` the end state (p, v, a) continues with
+  /// zero jerk: position p + v τ + a τ²/2, velocity v + a τ, acceleration a, jerk 0,
+  /// τ = t - duration(). With a = 0 that is a constant velocity, within the limits;
+  /// with a != 0 the velocity grows without bound and crosses a velocity limit after
+  /// some time, and right after the end when the end state is not holdable
+  /// (`holdable`, solver/solver.hpp). For a continuation that keeps the limits, see
+  /// settle_acceleration and OnlineGenerator (docs/online.md "After the end").
   [[nodiscard]] constexpr Sample at_time(double t) const noexcept {
     if (!(t > 0.0)) {
       const State& s = s_[0];

@@ -26,9 +26,12 @@ struct TrajectoryAccess;
 /// Class invariant: every axis's profile starts at the input's current state;
 /// with Time or Phase synchronisation every profile lasts `duration()` (to
 /// rounding); with None (and for the unsynchronised axes of TimeIfNecessary) an
-/// axis that finishes early continues at constant acceleration (Profile::at_time),
-/// which is standing still when its target velocity and acceleration are zero
-/// (a nonzero target acceleration, continued, eventually crosses a velocity limit).
+/// axis that finishes early continues at constant acceleration in `at_time`
+/// (Profile::at_time), which is standing still when its target velocity and
+/// acceleration are zero, and crosses a velocity limit sooner or later when the
+/// target acceleration is not (right after its end when `end_state_holdable` is
+/// false). OnlineGenerator continues within the limits instead (docs/online.md
+/// "After the end").
 /// A fixed-N trajectory holds no heap memory; a Dynamic one allocates only in its
 /// constructor and when `calculate` is given another axis count.
 template <int N>
@@ -50,8 +53,13 @@ class Trajectory {
   /// Duration of the whole motion [s].
   [[nodiscard]] double duration() const noexcept { return duration_; }
 
-  /// Position, velocity, acceleration and jerk of every axis at time `t` [s]
-  /// (before 0: the start; after the end: constant-acceleration continuation).
+  /// Position, velocity, acceleration and jerk of every axis at time `t` [s].
+  /// Before 0: the start. After an axis's profile ends: its end state continued with
+  /// zero jerk, at constant acceleration (Profile::at_time): a constant velocity for
+  /// an end acceleration of zero; otherwise a velocity that crosses a limit sooner or
+  /// later — immediately for an end state that is not holdable
+  /// (`end_state_holdable`). OnlineGenerator brings the acceleration to zero within
+  /// the limits instead (docs/online.md "After the end").
   void at_time(double t, Vector<N>& position, Vector<N>& velocity, Vector<N>& acceleration,
                Vector<N>& jerk) const noexcept {
     for (int i = 0; i < axes(); ++i) {
@@ -104,7 +112,8 @@ class Trajectory {
   /// True when `axis` ends in a state it can hold within its limits (`holdable`):
   /// false for a target whose acceleration cannot return to zero before its velocity
   /// crosses a limit, which calculate() accepts unless Input::require_holdable_target
-  /// is set. After the end such an axis must brake (OnlineGenerator does, docs/online.md).
+  /// is set. After the end such an axis must brake (OnlineGenerator does, docs/online.md
+  /// "After the end"); `at_time` does not.
   [[nodiscard]] bool end_state_holdable(int axis) const noexcept { return holdable_[static_cast<std::size_t>(axis)]; }
   /// The synchronisation actually applied: Phase requested on non-collinear data
   /// (or with a velocity-controlled axis) falls back to Time.
