@@ -22,13 +22,19 @@ Result settle_acceleration(const State& end, const AxisLimits& limits, Profile& 
   const Validation valid = validate(limits);
   if (!valid.ok()) return valid.code;
   const detail::Lim l = detail::lim_of(limits);
-  const detail::Tolerances tol = detail::make_tolerances(detail::with_limits(limits), end.position);
-  detail::Brake brake;
-  const bool braked = detail::compute_brake(end.velocity, end.acceleration, l, tol, brake, detail::BrakeKind::Corner);
   profile.reset(end);
-  if (braked) {
-    profile.append(brake.t, brake.jerk, brake.n);
-    profile.set_brake_phase_count(profile.phase_count());
+  bool braked = true;
+  // A state `holdable` accepts (within tolerance::kLimit, as Trajectory::end_state_holdable
+  // says) only ramps, even where the solver's stricter test would brake: the ramp ends
+  // within that tolerance of the limit.
+  if (!holdable(end, limits)) {
+    const detail::Tolerances tol = detail::make_tolerances(detail::with_limits(limits), end.position);
+    detail::Brake brake;
+    braked = detail::compute_brake(end.velocity, end.acceleration, l, tol, brake, detail::BrakeKind::Corner);
+    if (braked) {
+      profile.append(brake.t, brake.jerk, brake.n);
+      profile.set_brake_phase_count(profile.phase_count());
+    }
   }
   // Inside S (at once, or after a brake that ends off the corner): the ramp to a = 0,
   // which integrate() ends at exactly 0, so that the constant velocity after it does
