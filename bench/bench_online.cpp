@@ -1,6 +1,6 @@
 // softmotion benchmarks — the online generator (issue "online generator" targets):
-// a steady-state update (no re-plan) and a re-planning update, 7 axes, against
-// calculate() on the same inputs.
+// a steady-state update (no re-plan), one after the end and a re-planning update,
+// 7 axes, against calculate() on the same inputs.
 #include "bench_common.hpp"
 #include "softmotion/online/online_generator.hpp"
 #include "support/random_inputs.hpp"
@@ -31,6 +31,31 @@ void BM_OnlineSteadyUpdate7(benchmark::State& state) {
   steady_updates(state, gen, in, out);
 }
 BENCHMARK(BM_OnlineSteadyUpdate7);
+
+// After the end: the targets move (a != 0, some of them unholdable) and the motion
+// has finished, so update() evaluates each axis's motion after the end
+// (docs/online.md "After the end"), computed once when the axis got there.
+void BM_OnlineAfterTheEndUpdate7(benchmark::State& state) {
+  testing::Rng rng(kSeed + 301);
+  Input<7> in = pool()[0];
+  for (int i = 0; i < 7; ++i) {
+    const State t = testing::random_moving_target(rng, detail::axis_problem(in, i).limits, i % 2 == 0);
+    in.target_velocity[i] = t.velocity;
+    in.target_acceleration[i] = t.acceleration;
+  }
+  OnlineGenerator<7> gen(0.001);
+  Output<7> out;
+  for (int k = 0; k < 100000 && gen.update(in, out) == Result::Working; ++k) out.pass_to_input(in);
+  out.pass_to_input(in);
+  if (gen.update(in, out) != Result::Finished) state.SkipWithError("not finished");
+  for (auto _ : state) {
+    const Result r = gen.update(in, out);
+    benchmark::DoNotOptimize(r);
+    out.pass_to_input(in);
+    benchmark::DoNotOptimize(in);
+  }
+}
+BENCHMARK(BM_OnlineAfterTheEndUpdate7);
 
 // Re-planning every cycle: a new target each update.
 void BM_OnlineReplanUpdate7(benchmark::State& state) {
