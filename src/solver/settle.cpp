@@ -9,7 +9,6 @@
 #include <cmath>
 
 #include "brake.hpp"
-#include "softmotion/core/integrate.hpp"
 #include "softmotion/solver/solver.hpp"
 
 namespace softmotion {

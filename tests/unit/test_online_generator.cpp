@@ -359,6 +359,26 @@ TEST(OnlineGeneratorTest, ARefusedUpdateLeavesEveryFieldOfTheOutputBitwiseUnchan
   EXPECT_NEAR(out.time, time + 0.01, 1e-12);
 }
 
+TEST(OnlineGeneratorTest, ADynamicGeneratorRefusesAnotherAxisCount) {
+  OnlineGenerator<Dynamic> gen(2, 0.01);
+  Input<Dynamic> in(5);
+  in.max_velocity.setConstant(1.0);
+  in.max_acceleration.setConstant(1.0);
+  in.max_jerk.setConstant(1.0);
+  in.target_position.setConstant(1.0);
+  Output<Dynamic> out(5);
+  out.new_position.setConstant(7.0);
+  EXPECT_EQ(gen.update(in, out), Result::ErrorSizeMismatch);
+  EXPECT_EQ(out.new_position[4], 7.0);
+  Input<Dynamic> two(2);
+  two.max_velocity.setConstant(1.0);
+  two.max_acceleration.setConstant(1.0);
+  two.max_jerk.setConstant(1.0);
+  EXPECT_EQ(gen.update(two, out), Result::ErrorSizeMismatch);  // an output of 5 axes
+  Output<Dynamic> fits(2);
+  EXPECT_EQ(gen.update(two, fits), Result::Finished);
+}
+
 TEST(OnlineGeneratorTest, ControlPeriodsOutsideTheDocumentedRangeAreRefused) {
   // docs/errors.md, ErrorInvalidControlPeriod: [tolerance::kMinControlPeriod, tolerance::kMaxDuration].
   const double inf = std::numeric_limits<double>::infinity();

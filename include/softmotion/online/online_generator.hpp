@@ -32,9 +32,10 @@ namespace softmotion {
 /// limits (the solver's brake pre-profile; docs/online.md).
 ///
 /// After the end (docs/online.md "After the end") `update` keeps answering
-/// `Finished`, and each axis, from the moment its own profile ends, continues from
-/// its exact target state (a velocity-controlled axis: its target velocity and
-/// acceleration at the profile's end position) with the jerk-limited motion of
+/// `Finished`, and each axis, from its end on (its profile's end, or the
+/// trajectory's if that comes first by rounding), continues from its exact target
+/// state (a velocity-controlled axis: its target velocity and acceleration at the
+/// profile's end position) with the jerk-limited motion of
 /// `settle_acceleration`, computed once: an axis ending at a = 0 keeps its velocity
 /// (standing still at a target at rest); a holdable end state ramps its acceleration
 /// to zero at the jerk limit and then keeps the velocity reached, within the limits;
@@ -78,9 +79,12 @@ class OnlineGenerator {
   void reset() noexcept { has_trajectory_ = false; }
 
   /// One control cycle. Returns Working, Finished, or an error code (input
-  /// errors: see `validate`; ErrorInvalidControlPeriod for a bad period).
+  /// errors: see `validate`; ErrorInvalidControlPeriod for a bad period;
+  /// ErrorSizeMismatch for a Dynamic input or output of another axis count than the
+  /// generator's).
   [[nodiscard]] Result update(const Input<N>& input, Output<N>& output) noexcept {
     if (!tolerance::valid_control_period(dt_)) return Result::ErrorInvalidControlPeriod;
+    if (!sized_for(input, output)) return Result::ErrorSizeMismatch;
     const bool replan = !has_trajectory_ || changed(input);
     // `output` is written only once the cycle cannot fail any more: a refused input
     // leaves it as it was (docs/online.md).
@@ -200,6 +204,20 @@ class OnlineGenerator {
       after_ready_[k] = 1;
     }
     return after_[k];
+  }
+
+  // Dynamic: the per-axis state was sized by the constructor, and every axis of the
+  // input is written into `output` (an input of more axes overran both).
+  bool sized_for(const Input<N>& in, const Output<N>& out) const noexcept {
+    if constexpr (N == Dynamic) {
+      const Eigen::Index n = static_cast<Eigen::Index>(hints_.size());
+      return in.axes() == n && out.new_position.size() == n && out.new_velocity.size() == n &&
+             out.new_acceleration.size() == n && out.new_jerk.size() == n;
+    } else {
+      (void)in;
+      (void)out;
+      return true;
+    }
   }
 
   static bool same(const Vector<N>& x, const Vector<N>& y) noexcept {
