@@ -13,6 +13,7 @@ add_library(softmotion
   solver/monotone.cpp
   solver/prepared.cpp
   solver/rest_to_rest.cpp
+  solver/settle.cpp
   solver/slow_cruise.cpp
   solver/step1.cpp
   solver/step2.cpp
