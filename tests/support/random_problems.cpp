@@ -351,10 +351,4 @@ std::string describe_problem(const AxisProblem& p) {
   return "{p0,v0,a0,pf,vf,af,v_max,v_min,a_max,a_min,j_max} = " + csv_row(p);
 }
 
-std::string g17(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 }  // namespace softmotion::testing

@@ -91,7 +91,5 @@ std::string csv_row(const AxisProblem& p);
 std::string g17(double x);
 /// A readable dump (%.17g) for failure messages.
 std::string describe_problem(const AxisProblem& p);
-/// One number at full precision (%.17g), for failure messages.
-std::string g17(double x);
 
 }  // namespace softmotion::testing
