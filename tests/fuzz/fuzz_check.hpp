@@ -172,6 +172,27 @@ inline bool limits_beyond_range(const AxisLimits& l) noexcept {
 /// refused: step 2 must find no profile at any of 1e4, 5e3, 2.5e3, ... 10 s
 /// (a feasible set is [t_min, ∞) minus blocked intervals, so some probe hits it when
 /// t_min is well below 1e4).
+/// The motion of `p` must keep the sign of its acceleration all the way
+/// (docs/math/reachability.md §3): its target cannot be arrived at from a = 0 inside
+/// the velocity limits, or its start inside them is doomed to leave them. Such a
+/// motion covers a bounded range of durations and displacements, so a refusal of its
+/// target position (ErrorTargetUnreachable on target_position) and a duration set
+/// that ends are its nature, not a failure (tests/oracle checks them against the LP).
+inline bool keeps_acceleration_sign(const AxisProblem& p) noexcept {
+  const AxisLimits& l = p.limits;
+  const double vs = std::fmax(l.max_velocity, -l.min_velocity);
+  const double tv = 1e-12 * std::fmax(1.0, vs);  // the limits' tolerance, kLimit
+  const State& t = p.target;
+  const State& s = p.current;
+  const double rt = t.acceleration * t.acceleration / (2 * l.max_jerk);
+  const double rs = s.acceleration * s.acceleration / (2 * l.max_jerk);
+  const bool target_only_some = (t.acceleration < 0 && t.velocity + rt > l.max_velocity - tv) ||
+                                (t.acceleration > 0 && t.velocity - rt < l.min_velocity + tv);
+  const bool start_doomed = (s.acceleration < 0 && s.velocity - rs < l.min_velocity + tv) ||
+                            (s.acceleration > 0 && s.velocity + rs > l.max_velocity - tv);
+  return target_only_some || start_doomed;
+}
+
 inline bool out_of_range_allowed(const AxisProblem& p) noexcept {
   if (!in_supported_range(p, 0)) return true;
   Profile prof;

@@ -4,9 +4,10 @@
 //
 // Checked on every input:
 //  * an invalid input gets exactly validate()'s code, with a message naming the field;
-//  * a valid one gets Finished, ErrorPositionUnreachable on a forward-only axis, or
-//    ErrorOutOfRange only beyond the supported range (docs/reliability.md; the
-//    velocity interface likewise);
+//  * a valid one gets Finished, ErrorPositionUnreachable on a forward-only axis,
+//    ErrorTargetUnreachable only for a motion that must keep the sign of its
+//    acceleration (keeps_acceleration_sign), or ErrorOutOfRange only beyond the
+//    supported range (docs/reliability.md; the velocity interface likewise);
 //  * a profile is finite and valid (limits at dense samples and at the velocity
 //    extrema, end state within core/tolerance.hpp; beyond the supported range as
 //    at_time evaluates it, fuzz_check.hpp), the same with and without the
@@ -48,7 +49,8 @@ void position_interface(const AxisProblem& p) {
   // tolerance is 1 m/s, within which a profile may step back 1e-6 (fuzzing).
   const bool in_range = in_supported_range(p, std::fmax(with_set.duration(), alone.duration()));
   auto clear_code = [&p](Result x) {
-    return x == Result::ErrorOutOfRange || (x == Result::ErrorPositionUnreachable && p.limits.min_velocity == 0);
+    return x == Result::ErrorOutOfRange || (x == Result::ErrorPositionUnreachable && p.limits.min_velocity == 0) ||
+           (x == Result::ErrorTargetUnreachable && keeps_acceleration_sign(p));
   };
   if (!in_range && r != r0 && (clear_code(r) || clear_code(r0))) {
     if (r == Result::Finished) {
@@ -67,6 +69,7 @@ void position_interface(const AxisProblem& p) {
     return;
   }
   if (r == Result::ErrorOutOfRange && out_of_range_allowed(p)) return;
+  if (r == Result::ErrorTargetUnreachable && keeps_acceleration_sign(p)) return;
   if (r != Result::Finished) finding(std::string("valid input answered with ") + to_string(r), in);
   std::string e = profile_problem(with_set, p);
   if (!e.empty()) finding("profile (with duration set): " + e, in);

@@ -67,9 +67,12 @@ void check(Bytes& b, const Options& o, const AxisProblem& p0, bool velocity) {
       if (!close(prof.duration(), T)) finding("the profile lasts " + number(prof.duration()), at);
       continue;
     }
-    if (r1 == Result::ErrorPositionUnreachable) {
-      if (r != Result::ErrorDurationInfeasible && r != Result::ErrorPositionUnreachable) {
-        finding(std::string("step 1 says unreachable, step 2 ") + to_string(r), at);
+    if (r1 == Result::ErrorPositionUnreachable || r1 == Result::ErrorTargetUnreachable) {
+      if (r != Result::ErrorDurationInfeasible && r != r1) {
+        finding(std::string("step 1 says ") + to_string(r1) + ", step 2 " + to_string(r), at);
+      }
+      if (r1 == Result::ErrorTargetUnreachable && !keeps_acceleration_sign(p)) {
+        finding("error_target_unreachable for a motion free to change the sign of its acceleration", at);
       }
       continue;
     }

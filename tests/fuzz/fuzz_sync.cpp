@@ -196,6 +196,17 @@ bool has_forward_only(const Input<N>& in) {
   return false;
 }
 
+/// Some axis has a bounded duration set: a forward-only one (it cannot wait), or one
+/// whose motion must keep the sign of its acceleration (keeps_acceleration_sign).
+template <int N>
+bool has_bounded_axis(const Input<N>& in) {
+  if (has_forward_only(in)) return true;
+  for (int i = 0; i < in.axes(); ++i) {
+    if (keeps_acceleration_sign(detail::axis_problem(in, i))) return true;
+  }
+  return false;
+}
+
 /// Axis `i` (the one a refusal names) has no duration from minimum_duration up to
 /// tolerance::kMaxDuration by its one-axis duration set, so that None, which
 /// stretches no axis beyond kMaxDuration, must answer ErrorDurationInfeasible: an
@@ -550,11 +561,18 @@ void run(Bytes& b, const Options& o, int n) {
   if (r != Result::Finished) {
     bool explained = false;
     switch (r) {
-      case Result::ErrorPositionUnreachable:
-      case Result::ErrorNoCommonDuration: explained = has_forward_only(in); break;
+      case Result::ErrorPositionUnreachable: explained = has_forward_only(in); break;
+      case Result::ErrorNoCommonDuration: explained = has_bounded_axis(in); break;
+      case Result::ErrorTargetUnreachable:
+        // (A target position the axis's motion, which must keep the sign of its
+        // acceleration, does not cover; or one the line or the norm limits refuse.)
+        explained = (details.axis >= 0 && details.axis < in.axes() &&
+                     keeps_acceleration_sign(detail::axis_problem(in, details.axis))) ||
+                    line_or_norm_limits_explain(in, r);
+        break;
       case Result::ErrorDurationInfeasible:
         explained = in.synchronization == Synchronization::None && in.minimum_duration > 0 &&
-                    (has_forward_only(in) || cannot_last_minimum(in, details.axis));
+                    (has_bounded_axis(in) || cannot_last_minimum(in, details.axis));
         break;
       default: explained = is_input_error(r) && line_or_norm_limits_explain(in, r); break;
     }
