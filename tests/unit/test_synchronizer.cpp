@@ -1219,3 +1219,63 @@ TEST(SynchronizerTest, NoCommonDurationAfterARefusalBeyondTheRangeIsOutOfRange) 
 }
 
 }  // namespace softmotion
+
+namespace softmotion {
+namespace {
+
+// Two collinear axes, u = (0.6, 0.8): the line's velocity limit comes from axis 1
+// (0.88 / 0.8 = 1.1), its jerk limit from axis 0 (0.6 / 0.6 = 1). Both axes start
+// inside their own admissible sets, at rest at their targets' distances 1.2 and 1.6.
+Input<2> mixed_limit_line(double v, double a) {
+  Input<2> in;
+  in.synchronization = Synchronization::Phase;
+  in.current_velocity << 0.6 * v, 0.8 * v;
+  in.current_acceleration << 0.6 * a, 0.8 * a;
+  in.target_position << 1.2, 1.6;
+  in.max_velocity << 10, 0.88;
+  in.max_acceleration << 10, 10;
+  in.max_jerk << 0.6, 100;
+  return in;
+}
+
+void expect_time_fallback_within_limits(const Input<2>& in) {
+  Trajectory<2> t;
+  Validation d;
+  ASSERT_EQ(calculate(in, t, &d), Result::Finished) << describe(d);
+  EXPECT_EQ(t.synchronization(), Synchronization::Time);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(t.profile(i).brake_phase_count(), 0) << "axis " << i;
+    EXPECT_TRUE(testing::ProfileIsValid(t.profile(i), detail::axis_problem(in, i))) << "axis " << i;
+  }
+}
+
+TEST(SynchronizerTest, PhaseNeverTakesAnAxisPastItsLimitsAndFallsBackToTime) {
+  // Line start (v, a) = (1, 1): v + a²/(2j) = 1.5 above the line's 1.1, so the line
+  // would brake through axis 1's velocity limit (0.8 × 1.5 = 1.2 > 0.88), though each
+  // axis alone starts where it can stay within its own limits.
+  const Input<2> in = mixed_limit_line(1.0, 1.0);
+  detail::LineProblem<2> lp;
+  ASSERT_TRUE(detail::make_line<2>(in, lp));
+  Profile line;
+  ASSERT_EQ(solve_min_time(lp.line, line), Result::Finished);
+  ASSERT_GT(line.brake_phase_count(), 0);  // the straight line would brake
+  expect_time_fallback_within_limits(in);
+}
+
+TEST(SynchronizerTest, PhaseFallsBackToTimeWhereNoStraightLineReachesTheTarget) {
+  // From rest to (v, a) = (0.9, -0.9) along the line: the velocity just before would
+  // be 0.9 + 0.81/2 = 1.305 above the line's limit 1.1, so no straight line arrives
+  // there; each axis alone does (axis 0: 0.54 + 0.2916/1.2 < 10; axis 1: 0.72 +
+  // 0.5184/200 < 0.88). Time synchronisation answers, reported.
+  Input<2> in = mixed_limit_line(0.0, 0.0);
+  in.target_velocity << 0.6 * 0.9, 0.8 * 0.9;
+  in.target_acceleration << 0.6 * -0.9, 0.8 * -0.9;
+  detail::LineProblem<2> lp;
+  ASSERT_TRUE(detail::make_line<2>(in, lp));
+  Profile line;
+  EXPECT_EQ(solve_min_time(lp.line, line), Result::ErrorTargetUnreachable);
+  expect_time_fallback_within_limits(in);
+}
+
+}  // namespace
+}  // namespace softmotion
