@@ -36,6 +36,21 @@ struct AxisProblem {
   bool require_holdable_target = false;  ///< refuse targets that cannot be held after arriving
 };
 
+namespace detail {
+/// The velocity part of `holdable`: v and v + a|a|/(2 j_max), the velocity once the
+/// acceleration is back at zero at the jerk limit, within [v_min, v_max] up to the
+/// limit tolerance (kLimit of the larger velocity limit). (v lies between the two.)
+[[nodiscard]] inline bool settles_within(const State& state, double v_max, double v_min, double j_max) noexcept {
+  const double vs = v_max > -v_min ? v_max : -v_min;
+  const double tv = tolerance::scaled(tolerance::kLimit, vs);
+  const double a = state.acceleration, v = state.velocity;
+  // v + a|a|/(2j) within the limits, multiplied by 2j > 0 (no division): with a > 0
+  // only the upper limit can be crossed on the way, with a < 0 the lower one.
+  const double aa = 0.5 * a * (a < 0 ? -a : a);
+  return v <= v_max + tv && v >= v_min - tv && aa <= (v_max + tv - v) * j_max && aa >= (v_min - tv - v) * j_max;
+}
+}  // namespace detail
+
 /// True when `state` can be held within `limits`: its velocity and acceleration lie
 /// inside them and the acceleration can return to zero at the jerk limit before the
 /// velocity crosses a limit (`v + a|a|/(2 max_jerk)` within the velocity limits),
@@ -43,13 +58,11 @@ struct AxisProblem {
 /// that is not holdable (a target validate() accepts by default): what follows its
 /// end then crosses a velocity limit unless it brakes (docs/online.md).
 [[nodiscard]] inline bool holdable(const State& state, const AxisLimits& limits) noexcept {
-  const double vs = limits.max_velocity > -limits.min_velocity ? limits.max_velocity : -limits.min_velocity;
   const double as = limits.max_acceleration > -limits.min_acceleration ? limits.max_acceleration : -limits.min_acceleration;
-  const double tv = tolerance::scaled(tolerance::kLimit, vs), ta = tolerance::scaled(tolerance::kLimit, as);
-  const double a = state.acceleration, v = state.velocity;
-  const double settled = v + a * (a < 0 ? -a : a) / (2 * limits.max_jerk);  // the velocity once a is back at 0
-  return a <= limits.max_acceleration + ta && a >= limits.min_acceleration - ta && v <= limits.max_velocity + tv &&
-         v >= limits.min_velocity - tv && settled <= limits.max_velocity + tv && settled >= limits.min_velocity - tv;
+  const double ta = tolerance::scaled(tolerance::kLimit, as);
+  const double a = state.acceleration;
+  return a <= limits.max_acceleration + ta && a >= limits.min_acceleration - ta &&
+         detail::settles_within(state, limits.max_velocity, limits.min_velocity, limits.max_jerk);
 }
 
 /// The motion that follows a trajectory's end within `limits` (docs/online.md "After

@@ -728,9 +728,19 @@ template <int N>
   const Result r = in.axes() == 1 && detail::lone_axis_lane(in, traj) ? Result::Finished
                                                                        : detail::calculate_general(in, traj, details);
   if (r == Result::Finished) {
+    // Whether each axis's target state can be held (the end state is the target within
+    // the end-state tolerances, which are coarser than the limits'; the target's
+    // velocity and acceleration lie inside the limits, so only the velocity once its
+    // acceleration is back at zero is asked, and a target at a = 0 is held at once).
     for (int i = 0; i < in.axes(); ++i) {
-      detail::TrajectoryAccess<N>::set_holdable(traj, i,
-                                                holdable(traj.profile(i).end_state(), detail::axis_problem(in, i).limits));
+      const double af = in.target_acceleration[i];
+      bool held = af == 0;
+      if (!held) {
+        const double v_max = in.max_velocity[i];
+        const double v_min = in.min_velocity ? (*in.min_velocity)[i] : -v_max;
+        held = detail::settles_within(State{0.0, in.target_velocity[i], af}, v_max, v_min, in.max_jerk[i]);
+      }
+      detail::TrajectoryAccess<N>::set_holdable(traj, i, held);
     }
   }
   return r;

@@ -109,7 +109,7 @@ class Trajectory {
   [[nodiscard]] std::optional<double> first_time_at_position(int axis, double position) const noexcept {
     return profiles_[static_cast<std::size_t>(axis)].first_time_at_position(position);
   }
-  /// True when `axis` ends in a state it can hold within its limits (`holdable`):
+  /// True when the target state of `axis` can be held within its limits (`holdable`):
   /// false for a target whose acceleration cannot return to zero before its velocity
   /// crosses a limit, which calculate() accepts unless Input::require_holdable_target
   /// is set. After the end such an axis must brake (OnlineGenerator does, docs/online.md
