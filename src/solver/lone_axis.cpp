@@ -64,11 +64,8 @@ inline Result velocity_from_inside(const State& current, double vf, double af, c
   // brake (compute_brake would return none), so the set-up reduces to the limits,
   // and only the travel is range-tested (check_velocity_beyond_range).
   Pulse pulse;
-  const double vs = L.max_velocity > -L.min_velocity ? L.max_velocity : -L.min_velocity;
-  Tolerances tol{};
-  tol.v = tolerance::scaled(tolerance::kVelocity, vs);
   velocity_pulse_shape(current.acceleration, current.velocity, af, vf, L.max_acceleration, L.min_acceleration,
-                       L.max_jerk, pulse, ramp_tolerance(tol));
+                       L.max_jerk, pulse, ramp_tolerance(L.max_velocity, L.min_velocity));
   write_pulse(current, pulse, L.max_jerk, profile);
   // Of beyond_supported_range's terms only these can be true here: the limits are
   // inside the supported range, the start inside the limits, there is no brake,

@@ -78,12 +78,19 @@ struct Tolerances {
 };
 
 /// The fraction of a tolerance within which a closed form's end state counts as
-/// exact (ends_within_rounding), and within which the velocity interface takes the
-/// direct jerk ramp for the exact pulse (velocity_pulse's `v_tolerance`).
+/// exact (ends_within_rounding).
 inline constexpr double kAccurate = 1e-3;
 
-/// The velocity tolerance within which the velocity interface takes the direct ramp.
-[[nodiscard]] inline double ramp_tolerance(const Tolerances& tol) noexcept { return kAccurate * tol.v; }
+/// The velocity tolerance within which the velocity interface takes the direct ramp
+/// for the exact pulse (velocity_pulse's `v_tolerance`): the limits' own excess
+/// (kLimitSolver of the larger velocity limit, far inside the end tolerance), so that
+/// the ramp, which ends that far from v_f, keeps the velocity limits where v_f lies
+/// on one (its other velocities lie between the start's and the end's, or at the
+/// start's own arrival level, inside the admissible set). From the limits alone, so
+/// that every path that plans the velocity interface takes the same ramps.
+[[nodiscard]] inline double ramp_tolerance(double v_max, double v_min) noexcept {
+  return tolerance::scaled(tolerance::kLimitSolver, v_max > -v_min ? v_max : -v_min);
+}
 
 [[nodiscard]] inline Tolerances make_tolerances(const Problem1& q, double position_scale) noexcept {
   // Not std::fmax, a library call (the limits are validated finite).

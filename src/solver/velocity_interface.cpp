@@ -55,8 +55,8 @@ Result prepare_velocity(const State& current, double vf, double af, const AxisLi
     return Result::Finished;
   }
   Pulse p1, p2;
-  velocity_pulse(out.brake.a, out.brake.v, af, vf, q.a_max, q.a_min, q.j, p1, ramp_tolerance(out.tol));
-  velocity_pulse(corner.a, corner.v, af, vf, q.a_max, q.a_min, q.j, p2, ramp_tolerance(out.tol));
+  velocity_pulse(out.brake.a, out.brake.v, af, vf, q.a_max, q.a_min, q.j, p1, ramp_tolerance(q.v_max, q.v_min));
+  velocity_pulse(corner.a, corner.v, af, vf, q.a_max, q.a_min, q.j, p2, ramp_tolerance(q.v_max, q.v_min));
   if (corner.duration + p2.duration < out.brake.duration + p1.duration) {
     out.brake = corner;
     q.v0 = corner.v;
@@ -105,7 +105,7 @@ Result velocity_min_time(const State& current, double target_velocity, double ta
   if (r != Result::Finished) return r;
   const detail::Problem1& q = vp.q;
   detail::Pulse pulse;
-  detail::velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, pulse, detail::ramp_tolerance(vp.tol));
+  detail::velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, pulse, detail::ramp_tolerance(q.v_max, q.v_min));
   detail::Candidate c;
   c.n = 0;
   c.family = detail::Family::Velocity;

@@ -189,7 +189,7 @@ bool cruise_level(const Problem1& q, double T, double vc, const Tolerances& tol,
 
 bool velocity_for_duration(const Problem1& q, double T, const Tolerances& tol, Candidate& out) noexcept {
   Pulse fastest;
-  velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, fastest, ramp_tolerance(tol));
+  velocity_pulse(q.a0, q.v0, q.af, q.vf, q.a_max, q.a_min, q.j, fastest, ramp_tolerance(q.v_max, q.v_min));
   if (T < fastest.duration * (1 - 1e-12) - 1e-15) return false;
   // The fastest pulse lengthened by a hold of `rest`: before it at (v0, a0), inside
   // it at its peak acceleration (its middle phase, a hold already), or after it at

@@ -565,10 +565,18 @@ void run(Bytes& b, const Options& o, int n) {
       case Result::ErrorNoCommonDuration: explained = has_bounded_axis(in); break;
       case Result::ErrorTargetUnreachable:
         // (A target position the axis's motion, which must keep the sign of its
-        // acceleration, does not cover; or one the line or the norm limits refuse.)
-        explained = (details.axis >= 0 && details.axis < in.axes() &&
-                     keeps_acceleration_sign(detail::axis_problem(in, details.axis))) ||
-                    line_or_norm_limits_explain(in, r);
+        // acceleration, does not cover: under its own limits, or under the norm limits
+        // applied per axis where a straight line was not possible; or a target the
+        // line or the norm limits refuse.)
+        explained = line_or_norm_limits_explain(in, r);
+        if (!explained && details.axis >= 0 && details.axis < in.axes()) {
+          AxisProblem ap = detail::axis_problem(in, details.axis);
+          explained = keeps_acceleration_sign(ap);
+          if (in.norm_limits && in.synchronization == Synchronization::Phase) {
+            detail::apply_norm_per_axis(ap.limits, *in.norm_limits, in.axes());
+            explained = explained || keeps_acceleration_sign(ap);
+          }
+        }
         break;
       case Result::ErrorDurationInfeasible:
         explained = in.synchronization == Synchronization::None && in.minimum_duration > 0 &&
